@@ -1,0 +1,249 @@
+"""The checks that need the whole lexicon: names across files, the graph, motor programs.
+
+Each check is a small function named after what it finds, registered under its code; the
+table of codes and their meanings is ``kb.diagnostics.CODES``.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable, Collection, Iterator
+from dataclasses import dataclass
+from itertools import pairwise
+
+import networkx as nx
+
+from kb.diagnostics import Diagnostic, Note
+from kb.model import Position, Word, WordKind
+from kb.suggest import closest, closest_many
+
+MAX_CYCLE_MEMBERS_SHOWN = 12
+
+
+@dataclass(frozen=True)
+class Draft:
+    """A lexicon being checked: every parsed word, every declared name and the graph so far."""
+
+    words: tuple[Word, ...]
+    """Every word that parsed, in declaration order, duplicates included."""
+    declared: dict[str, WordKind]
+    """Every name declared anywhere, including those whose entry had an error."""
+    first: dict[str, Word]
+    """The first definition of each name."""
+    graph: nx.DiGraph
+    """An edge from each declared description word to the word it describes."""
+    motors: frozenset[str] | None
+    """Motor programs the robot has, or None to accept any."""
+    dictionary: bool
+    """Dictionary mode: cycles allowed, no primitives needed."""
+    require_motors: bool
+
+
+Check = Callable[[Draft], Iterator[Diagnostic]]
+
+
+def duplicate_words(draft: Draft) -> Iterator[Diagnostic]:
+    """E005 and E006: a name defined a second time, as the same kind or as the other kind."""
+    for word in draft.words:
+        first = draft.first[word.name]
+        if first is word:
+            continue
+        note = (Note(position=first.position, message=f"{word.name} first defined here"),)
+        if first.kind is word.kind:
+            yield Diagnostic(
+                code="E005",
+                position=word.position,
+                message=f"{word.name} is defined twice",
+                hint="keep one definition and delete or rename the other",
+                notes=note,
+            )
+        else:
+            yield Diagnostic(
+                code="E006",
+                position=word.position,
+                message=f"{word.name} is both a primitive and a defined word",
+                hint="a word is grounded either by a motor program or by a description, not both",
+                notes=note,
+            )
+
+
+def undefined_words(draft: Draft) -> Iterator[Diagnostic]:
+    """E004: a description names a word no file declares."""
+    missing = [
+        (word, index, name)
+        for word in draft.words
+        for index, name in enumerate(word.description)
+        if name not in draft.declared
+    ]
+    known = list(draft.declared)
+    guesses = closest_many([name for _, _, name in missing], known)
+    for (word, index, name), guess in zip(missing, guesses, strict=True):
+        hint = f"did you mean {guess!r}?" if guess else f"define {name} under primitives: or words:"
+        yield Diagnostic(
+            code="E004",
+            position=word.description_position(index),
+            message=f"undefined word {name!r} in description of {word.name}",
+            hint=hint,
+        )
+
+
+def cycles(draft: Draft) -> Iterator[Diagnostic]:
+    """E008: one diagnostic per group of words that define each other (and per self-reference)."""
+    if draft.dictionary:
+        return
+    try:
+        for _ in nx.topological_generations(draft.graph):
+            pass
+        return
+    except nx.NetworkXUnfeasible:
+        pass
+    order = {word.name: i for i, word in enumerate(draft.words)}
+    groups = [
+        sorted(component, key=order.__getitem__)
+        for component in nx.strongly_connected_components(draft.graph)
+        if len(component) > 1 or draft.graph.has_edge(*(next(iter(component)),) * 2)
+    ]
+    for members in sorted(groups, key=lambda group: order[group[0]]):
+        yield _cycle_diagnostic(draft, members)
+
+
+def _cycle_diagnostic(draft: Draft, members: list[str]) -> Diagnostic:
+    """A cycle through the group's first-declared word, printed in reading order."""
+    start = members[0]
+    # Reading order follows descriptions: "KEEP -> HOLD" means HOLD is in KEEP's description,
+    # which is the graph edge HOLD -> KEEP; walk the reversed subgraph from the first word.
+    reading = draft.graph.subgraph(members).reverse(copy=False)
+    path = _cycle_from(reading, start)
+    notes = []
+    for user, used in pairwise(path):
+        word = draft.first[user]
+        at = (
+            word.description_position(word.description.index(used))
+            if used in word.description
+            else word.position
+        )
+        notes.append(Note(position=at, message=f"{user} is described by {used}"))
+    shown = " -> ".join(path)
+    message = f"{start} is described by itself: {shown}" if len(path) == 2 else f"cycle: {shown}"
+    if len(members) > len(set(path)):
+        listed = ", ".join(members[:MAX_CYCLE_MEMBERS_SHOWN])
+        more = "…" if len(members) > MAX_CYCLE_MEMBERS_SHOWN else ""
+        message += f" (one of the cycles among {len(members)} words: {listed}{more})"
+    return Diagnostic(
+        code="E008",
+        position=notes[0].position,
+        message=message,
+        hint="a word cannot be grounded through itself: "
+        "describe one of these words by words outside the cycle",
+        notes=tuple(notes),
+    )
+
+
+def _cycle_from(reading: nx.DiGraph, start: str) -> list[str]:
+    """The shortest cycle through ``start`` in a strongly connected graph."""
+    best: list[str] | None = None
+    for successor in reading.successors(start):
+        if successor == start:
+            return [start, start]
+        back = nx.shortest_path(reading, successor, start)
+        if best is None or len(back) + 1 < len(best):
+            best = [start, *back]
+    assert best is not None, "a strongly connected group has a cycle through each member"
+    return best
+
+
+def motor_programs(draft: Draft) -> Iterator[Diagnostic]:
+    """E009 and E016: a primitive's motor program is unknown to the robot, or not given yet."""
+    known = sorted(draft.motors) if draft.motors is not None else []
+    for word in draft.words:
+        if not word.is_primitive:
+            continue
+        if word.motor is None:
+            if draft.require_motors:
+                yield Diagnostic(
+                    code="E016",
+                    position=word.position,
+                    message=f"primitive {word.name} has no motor program yet",
+                    hint="give the motor program that grounds it (e.g. GRASP: grasp), "
+                    "or validate with --no-motors",
+                )
+        elif draft.motors is not None and word.motor not in draft.motors:
+            guess = closest(word.motor, known)
+            hint = f"did you mean {guess!r}? " if guess else ""
+            yield Diagnostic(
+                code="E009",
+                position=word.position,
+                message=f"primitive {word.name}: the robot has no motor program {word.motor!r}",
+                hint=f"{hint}the robot has: {', '.join(known)}",
+            )
+
+
+def repeated_words(draft: Draft) -> Iterator[Diagnostic]:
+    """W101: the same word twice in one description (the network's target counts it once)."""
+    for word in draft.words:
+        if len(set(word.description)) == len(word.description):
+            continue
+        counts = Counter(word.description)
+        seen: set[str] = set()
+        for index, name in enumerate(word.description):
+            if name in seen and counts[name] > 1:
+                yield Diagnostic(
+                    code="W101",
+                    position=word.description_position(index),
+                    message=f"{name} appears {counts[name]} times in {word.name}'s description",
+                    hint="fine if the robot should do it again; the network's target is the same",
+                )
+                counts[name] = 0
+            seen.add(name)
+
+
+def unused_primitives(draft: Draft) -> Iterator[Diagnostic]:
+    """W102: a primitive no description uses (only when the lexicon has defined words)."""
+    if not any(not w.is_primitive for w in draft.words):
+        return
+    for word in draft.words:
+        if (
+            word.is_primitive
+            and draft.first[word.name] is word
+            and not draft.graph.out_degree(word.name)
+        ):
+            yield Diagnostic(
+                code="W102",
+                position=word.position,
+                message=f"primitive {word.name} is used by no word",
+                hint="fine while the lexicon grows; the network still learns it at level BG",
+            )
+
+
+CHECKS: dict[str, Check] = {
+    "duplicates": duplicate_words,
+    "undefined": undefined_words,
+    "cycles": cycles,
+    "motors": motor_programs,
+    "repeats": repeated_words,
+    "unused": unused_primitives,
+}
+
+
+def run_checks(draft: Draft, where: Position) -> list[Diagnostic]:
+    """Every lexicon-wide check; ``where`` is the position of the lexicon as a whole."""
+    if not draft.declared:
+        return [
+            Diagnostic(
+                code="E015",
+                position=where,
+                message="the lexicon defines no words",
+                hint="add primitives: and words: sections",
+            )
+        ]
+    return [diagnostic for check in CHECKS.values() for diagnostic in check(draft)]
+
+
+def build_graph(words: Collection[Word], declared: Collection[str]) -> nx.DiGraph:
+    """One node per word (declaration order), an edge from each description word to the word."""
+    graph = nx.DiGraph()
+    graph.add_nodes_from(word.name for word in words)
+    graph.add_edges_from(
+        (used, word.name) for word in words for used in word.description if used in declared
+    )
+    return graph

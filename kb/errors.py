@@ -1,0 +1,44 @@
+"""The errors ``kb`` raises; every one a user can cause says what to do about it."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from kb.diagnostics import Report
+
+
+class KbError(Exception):
+    """Base class of every error the ``kb``, ``net`` and ``sim`` libraries raise on purpose."""
+
+    exit_code = 1
+
+
+class UsageError(KbError):
+    """A path that does not exist, an option that makes no sense: the command line is wrong."""
+
+    exit_code = 2
+
+
+class LexiconError(KbError):
+    """A lexicon has errors; ``report`` holds every diagnostic found, not just the first."""
+
+    def __init__(self, report: Report) -> None:
+        self.report = report
+        errors = report.errors
+        first = errors[0].format().splitlines()[0] if errors else "no errors"
+        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+        super().__init__(f"{first}{more}; run `kb validate` to see them all")
+
+
+class UnknownWordError(KbError, KeyError):
+    """A word that is not in the lexicon, with the closest names that are."""
+
+    def __init__(self, word: str, suggestions: tuple[str, ...] = ()) -> None:
+        self.word = word
+        self.suggestions = suggestions
+        hint = f"; did you mean {' or '.join(map(repr, suggestions))}?" if suggestions else ""
+        super().__init__(f"unknown word {word!r}{hint}")
+
+    def __str__(self) -> str:  # KeyError would print the message quoted
+        return str(self.args[0])
