@@ -18,6 +18,13 @@ COMMANDS: dict[str, str] = {
     "levels": "kb.cli.lexicon:levels",
     "expand": "kb.cli.lexicon:expand",
     "graph": "kb.cli.lexicon:graph",
+    "train": "kb.cli.network:train",
+    "activate": "kb.cli.network:activate",
+    "replicate": "kb.cli.network:replicate",
+    "run": "kb.cli.robot:run",
+    "analyze": "kb.cli.analysis:analyze",
+    "ground": "kb.cli.analysis:ground",
+    "import": "kb.cli.analysis:import_lexicon",
 }
 """Subcommand name -> ``module:attribute`` of its click command."""
 
