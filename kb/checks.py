@@ -37,6 +37,8 @@ class Draft:
     dictionary: bool
     """Dictionary mode: cycles allowed, no primitives needed."""
     require_motors: bool
+    incomplete: bool
+    """Some entry had an error, so some words or description words are missing."""
 
 
 Check = Callable[[Draft], Iterator[Diagnostic]]
@@ -198,8 +200,12 @@ def repeated_words(draft: Draft) -> Iterator[Diagnostic]:
 
 
 def unused_primitives(draft: Draft) -> Iterator[Diagnostic]:
-    """W102: a primitive no description uses (only when the lexicon has defined words)."""
-    if not any(not w.is_primitive for w in draft.words):
+    """W102: a primitive no description uses.
+
+    Only when the lexicon has defined words and every entry parsed: a description with an
+    error would otherwise make its primitives look unused.
+    """
+    if draft.incomplete or all(w.is_primitive for w in draft.words):
         return
     for word in draft.words:
         if (
@@ -225,9 +231,14 @@ CHECKS: dict[str, Check] = {
 }
 
 
-def run_checks(draft: Draft, where: Position) -> list[Diagnostic]:
-    """Every lexicon-wide check; ``where`` is the position of the lexicon as a whole."""
+def run_checks(draft: Draft, where: Position, unreadable: bool) -> list[Diagnostic]:
+    """Every lexicon-wide check; ``where`` is the position of the lexicon as a whole.
+
+    ``unreadable`` says a file could not be parsed at all, so an empty lexicon is no news.
+    """
     if not draft.declared:
+        if unreadable:
+            return []
         return [
             Diagnostic(
                 code="E015",

@@ -9,10 +9,11 @@ from pathlib import Path
 import networkx as nx
 
 from kb.checks import Draft, build_graph, run_checks
-from kb.diagnostics import Report
+from kb.diagnostics import Report, Severity
 from kb.errors import LexiconError, UsageError
 from kb.knowledge import KnowledgeBase
-from kb.model import Lexicon, Position, Word
+from kb.model import Lexicon, Position, Word, WordKind
+from kb.phases import Phases
 from kb.source import ParsedFile, parse_file, parse_text
 
 LEXICON_SUFFIXES = (".yaml", ".yml")
@@ -62,6 +63,8 @@ class Reading:
     report: Report
     lexicon: Lexicon | None
     graph: nx.DiGraph
+    seconds: dict[str, float]
+    """Wall time of each phase: read, parse (YAML), models, graph, checks."""
 
 
 def read(
@@ -77,10 +80,9 @@ def read(
     False lets primitives leave their motor program out; ``dictionary`` True allows cycles
     (a real dictionary's words define each other).
     """
-    files = lexicon_files(paths)
-    return _check(
-        [parse_file(path, shown) for path, shown in files], motors, require_motors, dictionary
-    )
+    phases = Phases()
+    parsed = [parse_file(path, shown, phases) for path, shown in lexicon_files(paths)]
+    return _check(parsed, motors, require_motors, dictionary, phases)
 
 
 def _check(
@@ -88,37 +90,57 @@ def _check(
     motors: Collection[str] | None,
     require_motors: bool,
     dictionary: bool,
+    phases: Phases,
 ) -> Reading:
+    with phases("graph"):
+        draft = _draft(parsed, motors, require_motors, dictionary)
+    with phases("checks"):
+        report = _report(parsed, draft)
+    lexicon = (
+        Lexicon(sources=tuple(f.source for f in parsed), words=draft.words) if report.ok else None
+    )
+    return Reading(report=report, lexicon=lexicon, graph=draft.graph, seconds=phases.seconds)
+
+
+def _draft(
+    parsed: list[ParsedFile],
+    motors: Collection[str] | None,
+    require_motors: bool,
+    dictionary: bool,
+) -> Draft:
+    """All files' words in order, every declared name, each name's first definition, the graph."""
     words = tuple(word for file in parsed for word in file.words)
-    declared = {}
+    declared: dict[str, WordKind] = {}
     for file in parsed:
         for name, kind in file.declared.items():
             declared.setdefault(name, kind)
     first: dict[str, Word] = {}
     for word in words:
         first.setdefault(word.name, word)
-    graph = build_graph(words, declared)
-    draft = Draft(
+    return Draft(
         words=words,
         declared=declared,
         first=first,
-        graph=graph,
+        graph=build_graph(words, declared),
         motors=frozenset(motors) if motors is not None else None,
         dictionary=dictionary,
         require_motors=require_motors,
+        incomplete=any(d.severity is Severity.ERROR for f in parsed for d in f.diagnostics),
     )
+
+
+def _report(parsed: list[ParsedFile], draft: Draft) -> Report:
+    """The files' own diagnostics and the lexicon-wide checks, in file and line order."""
+    earlier = [d for file in parsed for d in file.diagnostics]
     where = Position(file=parsed[0].source.path, line=1, column=1)
-    diagnostics = [d for file in parsed for d in file.diagnostics] + run_checks(draft, where)
+    unreadable = any(d.code in ("E001", "E014") for d in earlier)
+    diagnostics = earlier + run_checks(draft, where, unreadable)
     diagnostics.sort(key=lambda d: (d.position.file, d.position.line, d.position.column, d.code))
-    report = Report(
+    return Report(
         files=tuple(file.source.path for file in parsed),
-        words=len(declared),
+        words=len(draft.declared),
         diagnostics=tuple(diagnostics),
     )
-    lexicon = (
-        Lexicon(sources=tuple(file.source for file in parsed), words=words) if report.ok else None
-    )
-    return Reading(report=report, lexicon=lexicon, graph=graph)
 
 
 def validate(
@@ -159,7 +181,9 @@ def loads(
     require_motors: bool = True,
 ) -> KnowledgeBase:
     """``load`` for the text of one lexicon file."""
-    return _knowledge_base(_check([parse_text(text, shown_as)], motors, require_motors, False))
+    phases = Phases()
+    parsed = [parse_text(text, shown_as, phases)]
+    return _knowledge_base(_check(parsed, motors, require_motors, False, phases))
 
 
 def load_dictionary(paths: Iterable[PathLike]) -> tuple[Lexicon, nx.DiGraph]:

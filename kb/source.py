@@ -10,6 +10,7 @@ a key given twice is caught here instead of being overwritten.
 from __future__ import annotations
 
 import re
+from contextlib import nullcontext
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -17,6 +18,7 @@ import yaml
 
 from kb.diagnostics import Diagnostic, Note
 from kb.model import NAME_RE, Position, Source, Word, WordKind
+from kb.phases import Phases
 from kb.suggest import closest
 
 TOP_KEYS = ("name", "description", "primitives", "words")
@@ -43,11 +45,12 @@ class ParsedFile:
     diagnostics: list[Diagnostic] = field(default_factory=list)
 
 
-def parse_file(path: Path, shown_as: str | None = None) -> ParsedFile:
+def parse_file(path: Path, shown_as: str | None = None, phases: Phases | None = None) -> ParsedFile:
     """Parse one lexicon file; ``shown_as`` is the path printed in diagnostics."""
     shown = shown_as or str(path)
     try:
-        data = path.read_bytes()
+        with phases("read") if phases else nullcontext():
+            data = path.read_bytes()
     except OSError as error:
         parsed = ParsedFile(Source(path=shown))
         reason = error.strerror or str(error)
@@ -75,10 +78,10 @@ def parse_file(path: Path, shown_as: str | None = None) -> ParsedFile:
             )
         )
         return parsed
-    return parse_text(text, shown)
+    return parse_text(text, shown, phases)
 
 
-def parse_text(text: str, shown_as: str) -> ParsedFile:
+def parse_text(text: str, shown_as: str, phases: Phases | None = None) -> ParsedFile:
     """Parse the text of one lexicon file.
 
     >>> text = "primitives: {GRASP: grasp, STOP: stop}\\nwords: {KEEP: GRASP and STOP}"
@@ -88,7 +91,7 @@ def parse_text(text: str, shown_as: str) -> ParsedFile:
     >>> parsed.diagnostics
     []
     """
-    return _Walker(shown_as).walk(text)
+    return _Walker(shown_as).walk(text, phases or Phases())
 
 
 class _Walker:
@@ -119,9 +122,10 @@ class _Walker:
 
     # -- the file ------------------------------------------------------------------------------
 
-    def walk(self, text: str) -> ParsedFile:
+    def walk(self, text: str, phases: Phases) -> ParsedFile:
         try:
-            root = yaml.compose(text, Loader=yaml.CSafeLoader)
+            with phases("parse"):
+                root = yaml.compose(text, Loader=yaml.CSafeLoader)
         except yaml.MarkedYAMLError as error:
             self._syntax_error(error)
             return self.parsed
@@ -136,7 +140,12 @@ class _Walker:
                 "remove the control character",
             )
             return self.parsed
-        if root is None or (isinstance(root, yaml.ScalarNode) and root.tag == _NULL):
+        with phases("models"):
+            return self.file_content(root)
+
+    def file_content(self, root: yaml.Node | None) -> ParsedFile:
+        """Words and diagnostics from the root node of a file."""
+        if root is None or _is_null(root):
             self.report(
                 "W103",
                 Position(file=self.file, line=1, column=1),
@@ -218,17 +227,29 @@ class _Walker:
                 continue
             seen[key] = key_node
             if key not in allowed:
-                self.unknown_key(key_node, key, allowed, where, is_section)
+                fragment = node.flow_style and _is_null(value) and not value.value
+                self.unknown_key(key_node, key, allowed, where, is_section, fragment)
                 continue
             items.append((key, value))
         return items
 
     def unknown_key(
-        self, node: yaml.Node, key: str, allowed: tuple[str, ...], where: str, is_section: bool
+        self,
+        node: yaml.Node,
+        key: str,
+        allowed: tuple[str, ...],
+        where: str,
+        is_section: bool,
+        fragment: bool,
     ) -> None:
         guess = closest(key, allowed)
         known = ", ".join(allowed)
-        if guess:
+        if fragment:
+            hint = (
+                "inside {...} a comma ends a value: quote text that holds a comma, "
+                'e.g. gloss: "hand it back, frowning"'
+            )
+        elif guess:
             hint = f"did you mean {guess!r}? ({where} takes {known})"
         elif is_section and NAME_RE.match(key):
             hint = "words go inside a 'primitives:' or 'words:' section, indented under it"
@@ -240,7 +261,7 @@ class _Walker:
         if node is None:
             return None
         if isinstance(node, yaml.ScalarNode):
-            return None if node.tag == _NULL else node.value
+            return None if _is_null(node) else node.value
         self.report("E002", node, f"{key!r} must be text, not {_shape(node)}")
         return None
 
@@ -248,7 +269,7 @@ class _Walker:
         self, node: yaml.Node, section: str
     ) -> list[tuple[yaml.ScalarNode, yaml.Node]]:
         """The (name, value) pairs of a ``primitives:`` or ``words:`` section."""
-        if isinstance(node, yaml.ScalarNode) and node.tag == _NULL:
+        if _is_null(node):
             return []
         if not isinstance(node, yaml.MappingNode):
             self.report(
@@ -287,26 +308,18 @@ class _Walker:
         gloss: str | None = None
         ok = True
         if isinstance(value, yaml.ScalarNode):
-            motor = None if value.tag == _NULL else value.value
+            motor = None if _is_null(value) else value.value
         elif isinstance(value, yaml.MappingNode):
             fields = dict(self.mapping_items(value, PRIMITIVE_KEYS, f"primitive {key_node.value}"))
             gloss = self.optional_text(fields.get("gloss"), "gloss")
-            if "motor" not in fields:
-                self.report(
-                    "E012",
-                    value,
-                    f"primitive {key_node.value} has no 'motor:'",
-                    "give the motor program that grounds it, e.g. {motor: grasp}",
-                )
-                ok = False
-            elif isinstance(fields["motor"], yaml.ScalarNode):
-                motor = None if fields["motor"].tag == _NULL else fields["motor"].value
+            given = fields.get("motor")
+            if given is None or isinstance(given, yaml.ScalarNode):
+                motor = None if given is None or _is_null(given) else given.value
             else:
                 self.report(
                     "E002",
-                    fields["motor"],
-                    f"the motor program of {key_node.value} must be a name, not "
-                    f"{_shape(fields['motor'])}",
+                    given,
+                    f"the motor program of {key_node.value} must be a name, not {_shape(given)}",
                 )
                 ok = False
         else:
@@ -368,8 +381,8 @@ class _Walker:
         """The words of a description and their (line, column), or None after reporting why not."""
         owner = key_node.value
         if isinstance(node, yaml.ScalarNode):
-            if node.tag == _NULL or not node.value.strip():
-                return self.empty_description(owner, node if node.tag != _NULL else key_node)
+            if _is_null(node) or not node.value.strip():
+                return self.empty_description(owner, key_node if _is_null(node) else node)
             tokens = self.split_description(owner, node)
         elif isinstance(node, yaml.SequenceNode):
             if not node.value:
@@ -434,7 +447,7 @@ class _Walker:
         """
         start = node.start_mark
         single_line = start.line == node.end_mark.line
-        offset = 0 if node.style is None else 1
+        offset = 1 if node.style in ('"', "'") else 0  # libyaml gives plain scalars style ""
         tokens = []
         for index, match in enumerate(_TOKEN.finditer(node.value)):
             token = match.group()
@@ -475,6 +488,10 @@ class _Walker:
     ) -> None:
         position = Position(file=self.file, line=where[0], column=where[1])
         self.report("E013", position, f"in the description of {owner}: {problem}", hint)
+
+
+def _is_null(node: yaml.Node) -> bool:
+    return isinstance(node, yaml.ScalarNode) and node.tag == _NULL
 
 
 def _shape(node: yaml.Node) -> str:

@@ -1,0 +1,3 @@
+words:
+  HOLD: KEEP
+  KEEP: GRASP  # <- E005

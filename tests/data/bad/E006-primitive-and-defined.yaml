@@ -1,0 +1,6 @@
+primitives:
+  GRASP: grasp
+  STOP: stop
+words:
+  KEEP: GRASP and STOP
+  STOP: GRASP  # <- E006

@@ -1,0 +1,5 @@
+primitives:
+  GRASP: grab  # <- E009
+  STOP: stop
+words:
+  KEEP: GRASP and STOP

@@ -1,0 +1,5 @@
+primitives:
+  GRASP: grasp
+  STOP: stop  # café <- E014
+words:
+  KEEP: GRASP and STOP

@@ -1,0 +1,1 @@
+name: nothing here  # <- E015 W103

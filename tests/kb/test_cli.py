@@ -1,0 +1,97 @@
+"""The lexicon commands as a user types them: output, formats and exit statuses."""
+
+import json
+
+from kb.cli import cli
+
+
+def test_validate_the_shipped_lexicon_is_clean(runner):
+    result = runner.invoke(cli, ["validate"])
+    assert result.exit_code == 0
+    assert result.output == "1 file, 14 words: no problems\n"
+
+
+def test_validate_prints_gnu_style_then_the_summary(runner, write):
+    path = write("primitives:\n  GRASP: grasp\n  STOP: stop\nwords:\n  KEEP: GRAPS and STOP\n")
+    result = runner.invoke(cli, ["validate", str(path)])
+    assert result.exit_code == 1
+    lines = result.output.splitlines()
+    assert lines[0] == f"{path}:2:3: W102 primitive GRASP is used by no word"
+    assert f"{path}:5:9: E004 undefined word 'GRAPS' in description of KEEP" in lines
+    assert "    hint: did you mean 'GRASP'?" in lines
+    assert lines[-1] == "1 file, 3 words: 1 error, 1 warning (E004 x1, W102 x1)"
+
+
+def test_validate_no_such_path_is_a_usage_error(runner, tmp_path):
+    result = runner.invoke(cli, ["validate", str(tmp_path / "nope.yaml")])
+    assert result.exit_code == 2
+    assert "no such file or directory" in result.output
+
+
+def test_validate_no_motors_accepts_missing_motor_programs(runner, write):
+    path = write("primitives:\n  GRASP: ~\nwords:\n  HOLD: GRASP\n")
+    assert runner.invoke(cli, ["validate", str(path)]).exit_code == 1
+    assert runner.invoke(cli, ["validate", "--no-motors", str(path)]).exit_code == 0
+
+
+def test_validate_codes_lists_every_code(runner):
+    result = runner.invoke(cli, ["validate", "--codes"])
+    assert result.exit_code == 0
+    assert "E004  a description names a word that is not defined" in result.output.splitlines()
+
+
+def test_levels_text_and_json(runner):
+    text = runner.invoke(cli, ["levels"])
+    assert text.exit_code == 0
+    assert text.output.splitlines() == [
+        "BG   PUSH PULL GRASP RELEASE STOP SMILE FROWN NEUTRAL",
+        "HG1  GIVE RECEIVE KEEP",
+        "HG2  ACCEPT REJECT PICK",
+    ]
+    data = json.loads(runner.invoke(cli, ["levels", "--format", "json"]).output)
+    assert [(lv["name"], len(lv["words"])) for lv in data["levels"]] == [
+        ("BG", 8),
+        ("HG1", 3),
+        ("HG2", 3),
+    ]
+
+
+def test_expand_text_and_json(runner):
+    text = runner.invoke(cli, ["expand", "ACCEPT"])
+    assert text.exit_code == 0
+    assert text.output.splitlines() == [
+        "ACCEPT",
+        "  KEEP",
+        "    GRASP",
+        "    STOP",
+        "  SMILE",
+        "  STOP",
+        "sequence: GRASP STOP SMILE STOP",
+    ]
+    data = json.loads(runner.invoke(cli, ["expand", "ACCEPT", "--format", "json"]).output)
+    assert data["sequence"] == ["GRASP", "STOP", "SMILE", "STOP"]
+    assert data["level"] == 2
+
+
+def test_expand_unknown_word_suggests_and_exits_1(runner):
+    result = runner.invoke(cli, ["expand", "ACEPT"])
+    assert result.exit_code == 1
+    assert "unknown word 'ACEPT'; did you mean 'ACCEPT'?" in result.output
+
+
+def test_a_command_on_a_broken_lexicon_lists_its_errors(runner, write):
+    path = write("primitives:\n  GRASP: grasp\nwords:\n  KEEP: GRAPS\n  HOLD: KEEP and STPO\n")
+    result = runner.invoke(cli, ["levels", str(path)])
+    assert result.exit_code == 1
+    assert "E004 undefined word 'GRAPS'" in result.output
+    assert "E004 undefined word 'STPO'" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_graph_dot_ranks_each_level(runner):
+    dot = runner.invoke(cli, ["graph"]).output
+    assert 'subgraph "level_HG2" { rank=same; "ACCEPT"; "REJECT"; "PICK"; }' in dot
+    assert '"KEEP" -> "ACCEPT";' in dot
+    mermaid = runner.invoke(cli, ["graph", "--format", "mermaid"]).output
+    assert mermaid.startswith("flowchart BT\n")
+    assert "  KEEP --> ACCEPT" in mermaid.splitlines()

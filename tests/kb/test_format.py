@@ -1,0 +1,143 @@
+"""The lexicon format: short and long forms, names that YAML would mangle, files and directories."""
+
+import pytest
+
+import kb
+
+
+def test_short_and_long_forms_mix(write):
+    path = write(
+        """
+name: mixed
+primitives:
+  GRASP: grasp
+  STOP: {motor: stop, gloss: hold still}
+words:
+  KEEP: GRASP and STOP
+  HOLD: {is: [KEEP, STOP], gloss: keep holding}
+  TAKE: [GRASP]
+"""
+    )
+    base = kb.load([path])
+    assert base.lexicon.name == "mixed"
+    assert base["STOP"].motor == "stop"
+    assert base["STOP"].gloss == "hold still"
+    assert base["KEEP"].description == ("GRASP", "STOP")
+    assert base["HOLD"].description == ("KEEP", "STOP")
+    assert base["HOLD"].gloss == "keep holding"
+    assert base["TAKE"].description == ("GRASP",)
+
+
+@pytest.mark.parametrize("name", ["NO", "YES", "ON", "OFF", "Y", "N", "TRUE", "NULL"])
+def test_yaml_booleans_and_nulls_stay_words(write, name):
+    path = write(f"primitives:\n  {name}: stop\n  GRASP: grasp\nwords:\n  W: {name} and GRASP\n")
+    base = kb.load([path])
+    assert base.names == (name, "GRASP", "W")
+    assert base.expand("W").sequence == (name, "GRASP")
+
+
+def test_motor_names_are_text_not_booleans(write):
+    report = kb.validate([write("primitives:\n  STOP: no\n")], motors=["stop"])
+    assert [d.code for d in report.errors] == ["E009"]
+    assert "'no'" in report.errors[0].message
+
+
+def test_every_value_keeps_its_line_and_column(write):
+    path = write("primitives:\n  GRASP: grasp\n  STOP: stop\nwords:\n  KEEP: GRASP and STOP\n")
+    keep = kb.load([path])["KEEP"]
+    assert (keep.position.line, keep.position.column) == (5, 3)
+    assert keep.description_at == ((5, 9), (5, 19))
+
+
+def test_quoted_and_list_descriptions_keep_exact_columns(write):
+    path = write(
+        'primitives: {GRASP: grasp, STOP: stop}\nwords:\n  KEEP: "GRASP and STOP"\n'
+        "  HOLD: [KEEP,  STOP]\n"
+    )
+    base = kb.load([path])
+    assert base["KEEP"].description_at == ((3, 10), (3, 20))
+    assert base["HOLD"].description_at == ((4, 10), (4, 17))
+
+
+def test_declaration_order_follows_the_file_not_the_sections(write):
+    path = write("words:\n  KEEP: GRASP and STOP\nprimitives:\n  STOP: stop\n  GRASP: grasp\n")
+    base = kb.load([path])
+    assert base.names == ("KEEP", "STOP", "GRASP")
+    assert [p.name for p in base.primitives] == ["STOP", "GRASP"]
+
+
+def test_a_directory_is_read_in_sorted_order_and_files_share_words(write, tmp_path):
+    write("words:\n  ACCEPT: KEEP and SMILE\n", "b/higher.yaml")
+    write("primitives:\n  GRASP: grasp\n  SMILE: smile\n", "a.yaml")
+    write("words:\n  KEEP: GRASP\n", "b/basic.yml")
+    write("not a lexicon", "notes.txt")
+    base = kb.load([tmp_path])
+    assert [s.path for s in base.lexicon.sources] == [
+        str(tmp_path / "a.yaml"),
+        str(tmp_path / "b" / "basic.yml"),
+        str(tmp_path / "b" / "higher.yaml"),
+    ]
+    assert base.names == ("GRASP", "SMILE", "KEEP", "ACCEPT")
+
+
+def test_missing_path_and_empty_directory_are_usage_errors(tmp_path):
+    with pytest.raises(kb.UsageError, match="no such file"):
+        kb.validate([tmp_path / "missing.yaml"])
+    with pytest.raises(kb.UsageError, match="no lexicon files"):
+        kb.validate([tmp_path])
+
+
+def test_content_hash_ignores_glosses_and_positions_but_not_meaning(write):
+    a = kb.load([write("primitives:\n  GRASP: grasp\nwords:\n  HOLD: GRASP\n", "a.yaml")])
+    moved = "# moved\nprimitives:\n  GRASP: {motor: grasp, gloss: g}\nwords:\n  HOLD: [GRASP]\n"
+    b = kb.load([write(moved, "b.yaml")])
+    c = kb.load([write("primitives:\n  GRASP: grasp\nwords:\n  KEEP: GRASP\n", "c.yaml")])
+    assert a.content_hash == b.content_hash
+    assert a.content_hash != c.content_hash
+
+
+def test_every_problem_is_found_in_one_run(write):
+    path = write(
+        """
+primitives:
+  GRASP: grab
+  grasp: grasp
+words:
+  KEEP: GRAPS and STOP
+  HOLD: HOLD
+  TAKE:
+"""
+    )
+    report = kb.validate([path], motors=["grasp", "stop"])
+    assert [d.code for d in report.errors] == ["E009", "E011", "E004", "E004", "E008", "E010"]
+
+
+def test_did_you_mean_for_an_undefined_word_is_the_closest_defined_word(write):
+    path = write("primitives:\n  RELEASE: release\n  GRASP: grasp\nwords:\n  LET_GO: RELAESE\n")
+    (error,) = kb.validate([path]).errors
+    assert error.hint == "did you mean 'RELEASE'?"
+
+
+def test_cycle_diagnostic_gives_the_path_and_every_edge(write):
+    path = write("primitives:\n  GRASP: grasp\nwords:\n  KEEP: HOLD and GRASP\n  HOLD: KEEP\n")
+    (error,) = kb.validate([path]).errors
+    assert error.code == "E008"
+    assert "KEEP -> HOLD -> KEEP" in error.message
+    assert [(n.position.line, n.position.column) for n in error.notes] == [(4, 9), (5, 9)]
+
+
+def test_dictionary_mode_allows_cycles_and_no_primitives(write):
+    path = write("words:\n  BIG: LARGE\n  LARGE: BIG and GREAT\n  GREAT: BIG\n")
+    assert kb.validate([path]).errors[0].code == "E008"
+    assert kb.validate([path], dictionary=True).ok
+    lexicon, graph = kb.load_dictionary([path])
+    assert len(lexicon.words) == 3
+    assert graph.has_edge("BIG", "LARGE") and graph.has_edge("LARGE", "BIG")
+
+
+def test_missing_motors_are_allowed_on_request(write):
+    path = write(
+        "primitives:\n  GRASP: ~\n  STOP: {gloss: hold still}\nwords:\n  KEEP: GRASP and STOP\n"
+    )
+    assert {d.code for d in kb.validate([path]).errors} == {"E016"}
+    assert kb.validate([path], require_motors=False).ok
