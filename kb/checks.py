@@ -32,6 +32,8 @@ class Draft:
     """The first definition of each name."""
     graph: nx.DiGraph
     """An edge from each declared description word to the word it describes."""
+    generations: list[list[str]] | None
+    """The graph's topological generations, or None when it has a cycle."""
     motors: frozenset[str] | None
     """Motor programs the robot has, or None to accept any."""
     dictionary: bool
@@ -91,14 +93,8 @@ def undefined_words(draft: Draft) -> Iterator[Diagnostic]:
 
 def cycles(draft: Draft) -> Iterator[Diagnostic]:
     """E008: one diagnostic per group of words that define each other (and per self-reference)."""
-    if draft.dictionary:
+    if draft.dictionary or draft.generations is not None:
         return
-    try:
-        for _ in nx.topological_generations(draft.graph):
-            pass
-        return
-    except nx.NetworkXUnfeasible:
-        pass
     order = {word.name: i for i, word in enumerate(draft.words)}
     groups = [
         sorted(component, key=order.__getitem__)
@@ -248,6 +244,14 @@ def run_checks(draft: Draft, where: Position, unreadable: bool) -> list[Diagnost
             )
         ]
     return [diagnostic for check in CHECKS.values() for diagnostic in check(draft)]
+
+
+def generations(graph: nx.DiGraph) -> list[list[str]] | None:
+    """``networkx.topological_generations`` as lists, or None if the graph has a cycle."""
+    try:
+        return [list(generation) for generation in nx.topological_generations(graph)]
+    except nx.NetworkXUnfeasible:
+        return None
 
 
 def build_graph(words: Collection[Word], declared: Collection[str]) -> nx.DiGraph:

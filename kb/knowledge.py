@@ -12,6 +12,7 @@ import networkx as nx
 from kb.errors import UnknownWordError
 from kb.expansion import Expansion, ExpansionNode
 from kb.model import Lexicon, Word
+from kb.performance import paused_gc
 from kb.suggest import closest
 
 
@@ -68,10 +69,13 @@ class KnowledgeBase:
     ('GRASP', 'STOP', 'SMILE', 'STOP')
     """
 
-    def __init__(self, lexicon: Lexicon, graph: nx.DiGraph) -> None:
+    def __init__(
+        self, lexicon: Lexicon, graph: nx.DiGraph, generations: list[list[str]] | None = None
+    ) -> None:
         self.lexicon = lexicon
         self.graph = graph
         """An edge from each description word to the word it describes ("GRASP grounds KEEP")."""
+        self._generations = generations
         self._words = {word.name: word for word in lexicon.words}
         self._index = {name: i for i, name in enumerate(self._words)}
         self._expansions: dict[str, Expansion] = {}
@@ -131,9 +135,10 @@ class KnowledgeBase:
     def levels(self) -> tuple[Level, ...]:
         """The curriculum: level 0 (BG) holds the primitives, level k the words whose deepest
         description word is at level k - 1; declaration order within a level."""
+        generations = self._generations or nx.topological_generations(self.graph)
         return tuple(
             Level(index, tuple(sorted(generation, key=self._index.__getitem__)))
-            for index, generation in enumerate(nx.topological_generations(self.graph))
+            for index, generation in enumerate(generations)
         )
 
     @cached_property
@@ -175,6 +180,18 @@ class KnowledgeBase:
                 else tuple(chain.from_iterable(part.sequence for part in parts)),
             )
         return memo[name]
+
+    def expansions(self) -> dict[str, Expansion]:
+        """Every word's expansion, in declaration order: ``expand`` for all words in one pass.
+
+        Works level by level (so each description word is ready when needed), with the cyclic
+        garbage collector paused: a 100,000-word lexicon expands in about a second.
+        """
+        with paused_gc():
+            for level in self.levels:
+                for name in level.words:
+                    self.expand(name)
+        return {name: self._expansions[name] for name in self.names}
 
     # -- figures for the analysis --------------------------------------------------------------
 

@@ -8,12 +8,12 @@ from pathlib import Path
 
 import networkx as nx
 
-from kb.checks import Draft, build_graph, run_checks
+from kb.checks import Draft, build_graph, generations, run_checks
 from kb.diagnostics import Report, Severity
 from kb.errors import LexiconError, UsageError
 from kb.knowledge import KnowledgeBase
 from kb.model import Lexicon, Position, Word, WordKind
-from kb.phases import Phases
+from kb.performance import Phases, paused_gc
 from kb.source import ParsedFile, parse_file, parse_text
 
 LEXICON_SUFFIXES = (".yaml", ".yml")
@@ -63,6 +63,8 @@ class Reading:
     report: Report
     lexicon: Lexicon | None
     graph: nx.DiGraph
+    generations: list[list[str]] | None
+    """The graph's topological generations (the levels, unordered), None if it has a cycle."""
     seconds: dict[str, float]
     """Wall time of each phase: read, parse (YAML), models, graph, checks."""
 
@@ -80,9 +82,11 @@ def read(
     False lets primitives leave their motor program out; ``dictionary`` True allows cycles
     (a real dictionary's words define each other).
     """
+    files = lexicon_files(paths)
     phases = Phases()
-    parsed = [parse_file(path, shown, phases) for path, shown in lexicon_files(paths)]
-    return _check(parsed, motors, require_motors, dictionary, phases)
+    with paused_gc():
+        parsed = [parse_file(path, shown, phases) for path, shown in files]
+        return _check(parsed, motors, require_motors, dictionary, phases)
 
 
 def _check(
@@ -99,7 +103,13 @@ def _check(
     lexicon = (
         Lexicon(sources=tuple(f.source for f in parsed), words=draft.words) if report.ok else None
     )
-    return Reading(report=report, lexicon=lexicon, graph=draft.graph, seconds=phases.seconds)
+    return Reading(
+        report=report,
+        lexicon=lexicon,
+        graph=draft.graph,
+        generations=draft.generations,
+        seconds=phases.seconds,
+    )
 
 
 def _draft(
@@ -117,11 +127,13 @@ def _draft(
     first: dict[str, Word] = {}
     for word in words:
         first.setdefault(word.name, word)
+    graph = build_graph(words, declared)
     return Draft(
         words=words,
         declared=declared,
         first=first,
-        graph=build_graph(words, declared),
+        graph=graph,
+        generations=generations(graph),
         motors=frozenset(motors) if motors is not None else None,
         dictionary=dictionary,
         require_motors=require_motors,
@@ -182,8 +194,9 @@ def loads(
 ) -> KnowledgeBase:
     """``load`` for the text of one lexicon file."""
     phases = Phases()
-    parsed = [parse_text(text, shown_as, phases)]
-    return _knowledge_base(_check(parsed, motors, require_motors, False, phases))
+    with paused_gc():
+        parsed = [parse_text(text, shown_as, phases)]
+        return _knowledge_base(_check(parsed, motors, require_motors, False, phases))
 
 
 def load_dictionary(paths: Iterable[PathLike]) -> tuple[Lexicon, nx.DiGraph]:
@@ -200,4 +213,4 @@ def load_dictionary(paths: Iterable[PathLike]) -> tuple[Lexicon, nx.DiGraph]:
 def _knowledge_base(reading: Reading) -> KnowledgeBase:
     if reading.lexicon is None:
         raise LexiconError(reading.report)
-    return KnowledgeBase(reading.lexicon, reading.graph)
+    return KnowledgeBase(reading.lexicon, reading.graph, reading.generations)

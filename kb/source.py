@@ -18,7 +18,7 @@ import yaml
 
 from kb.diagnostics import Diagnostic, Note
 from kb.model import NAME_RE, Position, Source, Word, WordKind
-from kb.phases import Phases
+from kb.performance import Phases
 from kb.suggest import closest
 
 TOP_KEYS = ("name", "description", "primitives", "words")
@@ -28,6 +28,7 @@ CONNECTIVE = "and"
 
 _NULL = "tag:yaml.org,2002:null"
 _TOKEN = re.compile(r"\S+")
+_PLAIN_DESCRIPTION = re.compile(r"[A-Z][A-Z0-9_]*(?: and [A-Z][A-Z0-9_]*)*")
 _SHORT_FORMS = {
     "primitives": "PUSH: push   (or PUSH: {motor: push, gloss: ...})",
     "words": "KEEP: GRASP and STOP   (or KEEP: {is: [GRASP, STOP], gloss: ...})",
@@ -448,6 +449,13 @@ class _Walker:
         start = node.start_mark
         single_line = start.line == node.end_mark.line
         offset = 1 if node.style in ('"', "'") else 0  # libyaml gives plain scalars style ""
+        line, column = start.line + 1, start.column + 1 + offset
+        if single_line and _PLAIN_DESCRIPTION.fullmatch(node.value):  # the common case, fast
+            tokens = []
+            for word in node.value.split(" and "):
+                tokens.append((word, (line, column)))
+                column += len(word) + 5
+            return tokens
         tokens = []
         for index, match in enumerate(_TOKEN.finditer(node.value)):
             token = match.group()

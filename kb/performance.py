@@ -1,7 +1,8 @@
-"""Wall time by phase (parse, models, graph, checks) for ``kb validate --timings``."""
+"""Keeping big lexicons fast: wall time by phase, and reading without the cyclic collector."""
 
 from __future__ import annotations
 
+import gc
 from collections.abc import Iterator
 from contextlib import contextmanager
 from time import perf_counter
@@ -27,3 +28,19 @@ class Phases:
             yield
         finally:
             self.seconds[name] = self.seconds.get(name, 0.0) + perf_counter() - start
+
+
+@contextmanager
+def paused_gc() -> Iterator[None]:
+    """Run without the cyclic garbage collector, restoring its state afterwards.
+
+    Reading and expanding build millions of small objects and no reference cycles; the
+    collector would rescan them again and again (it doubles the time of a 100,000-word lexicon).
+    """
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
