@@ -8,7 +8,7 @@ import click
 
 from kb.cli.common import echo_json, format_option, load_base, paths_argument
 from kb.diagnostics import CODES
-from kb.load import validate as validate_lexicon
+from kb.load import read
 from kb.render import to_dot, to_mermaid
 from sim.names import MOTOR_PROGRAM_NAMES
 
@@ -24,6 +24,7 @@ from sim.names import MOTOR_PROGRAM_NAMES
     "--dictionary", is_flag=True, help="A dictionary: words may define each other in cycles."
 )
 @click.option("--codes", "list_codes", is_flag=True, help="List every diagnostic code and exit.")
+@click.option("--timings", is_flag=True, help="Print the time of each phase on stderr.")
 def validate(
     paths: tuple[Path, ...],
     output_format: str,
@@ -31,6 +32,7 @@ def validate(
     no_motors: bool,
     dictionary: bool,
     list_codes: bool,
+    timings: bool,
 ) -> None:
     """Find every problem in a lexicon (files or directories of *.yaml).
 
@@ -41,12 +43,16 @@ def validate(
         for code, meaning in CODES.items():
             click.echo(f"{code}  {meaning}")
         return
-    report = validate_lexicon(
+    reading = read(
         paths or None,
         motors=None if no_motors else MOTOR_PROGRAM_NAMES,
         require_motors=not no_motors,
         dictionary=dictionary,
     )
+    report = reading.report
+    if timings:
+        for phase, seconds in reading.seconds.items():
+            click.echo(f"{phase:<8} {seconds:8.3f} s", err=True)
     if output_format == "json":
         echo_json(report.as_json())
     else:
