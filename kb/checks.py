@@ -227,13 +227,10 @@ CHECKS: dict[str, Check] = {
 }
 
 
-def run_checks(draft: Draft, where: Position, unreadable: bool) -> list[Diagnostic]:
-    """Every lexicon-wide check; ``where`` is the position of the lexicon as a whole.
-
-    ``unreadable`` says a file could not be parsed at all, so an empty lexicon is no news.
-    """
+def run_checks(draft: Draft, where: Position) -> list[Diagnostic]:
+    """Every lexicon-wide check; ``where`` is the position of the lexicon as a whole."""
     if not draft.declared:
-        if unreadable:
+        if draft.incomplete:  # the files' own errors already say why nothing was read
             return []
         return [
             Diagnostic(

@@ -145,8 +145,7 @@ def _report(parsed: list[ParsedFile], draft: Draft) -> Report:
     """The files' own diagnostics and the lexicon-wide checks, in file and line order."""
     earlier = [d for file in parsed for d in file.diagnostics]
     where = Position(file=parsed[0].source.path, line=1, column=1)
-    unreadable = any(d.code in ("E001", "E014") for d in earlier)
-    diagnostics = earlier + run_checks(draft, where, unreadable)
+    diagnostics = earlier + run_checks(draft, where)
     diagnostics.sort(key=lambda d: (d.position.file, d.position.line, d.position.column, d.code))
     return Report(
         files=tuple(file.source.path for file in parsed),

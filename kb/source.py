@@ -128,7 +128,7 @@ class _Walker:
             with phases("parse"):
                 root = yaml.compose(text, Loader=yaml.CSafeLoader)
         except yaml.MarkedYAMLError as error:
-            self._syntax_error(error)
+            self._syntax_error(error, text)
             return self.parsed
         except yaml.YAMLError as error:  # a reader error: a character YAML does not allow
             position = getattr(error, "position", 0)
@@ -180,7 +180,7 @@ class _Walker:
                 self.primitive(key_node, value)
             else:
                 self.defined(key_node, value)
-        if not self.parsed.declared:
+        if not self.parsed.declared and not self.parsed.diagnostics:
             self.report(
                 "W103",
                 root,
@@ -189,12 +189,16 @@ class _Walker:
             )
         return self.parsed
 
-    def _syntax_error(self, error: yaml.MarkedYAMLError) -> None:
+    def _syntax_error(self, error: yaml.MarkedYAMLError, text: str) -> None:
         mark = error.problem_mark or error.context_mark
         line, column = (mark.line + 1, mark.column + 1) if mark else (1, 1)
         what = " ".join(part for part in (error.context, error.problem) if part)
         hint = "check the indentation and the quoting around this position"
-        if "expected a single document" in what:
+        lines = text.splitlines()
+        found = lines[line - 1][column - 1 : column] if line <= len(lines) else ""
+        if found == "\t":
+            hint = "YAML does not allow tabs for indentation: indent with spaces"
+        elif "expected a single document" in what:
             hint = "a lexicon file holds one YAML document: remove the second '---'"
         self.report(
             "E001",
@@ -284,6 +288,14 @@ class _Walker:
         for key_node, value in node.value:
             if not isinstance(key_node, yaml.ScalarNode):
                 self.report("E002", key_node, f"a word in '{section}:' must be a plain name")
+                continue
+            if key_node.value == "<<":
+                self.report(
+                    "E003",
+                    key_node,
+                    "YAML merge keys ('<<') are not supported in a lexicon",
+                    "write each word out under its section",
+                )
                 continue
             entries.append((key_node, value))
         return entries

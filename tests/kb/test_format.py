@@ -141,3 +141,25 @@ def test_missing_motors_are_allowed_on_request(write):
     )
     assert {d.code for d in kb.validate([path]).errors} == {"E016"}
     assert kb.validate([path], require_motors=False).ok
+
+
+def test_a_byte_order_mark_and_windows_line_ends_are_fine(tmp_path):
+    path = tmp_path / "windows.yaml"
+    path.write_bytes(b"\xef\xbb\xbfprimitives:\r\n  GRASP: grasp\r\nwords:\r\n  KEEP: GRASP\r\n")
+    assert kb.load([path]).names == ("GRASP", "KEEP")
+
+
+def test_tabs_merge_keys_and_second_documents_get_their_own_hints(write):
+    tab = kb.validate([write("primitives:\n\tGRASP: grasp\n", "tab.yaml")]).errors
+    assert [(d.code, d.position.line) for d in tab] == [("E001", 2)]
+    assert "indent with spaces" in tab[0].hint
+    merge = kb.validate([write("primitives:\n  G: grasp\n  <<: {S: stop}\n", "merge.yaml")]).errors
+    assert [(d.code, d.position.line) for d in merge] == [("E003", 3)]
+    two = kb.validate([write("primitives: {G: grasp}\n---\nwords: {K: G}\n", "two.yaml")]).errors
+    assert [(d.code, d.position.line) for d in two] == [("E001", 2)]
+    assert "one YAML document" in two[0].hint
+
+
+def test_a_broken_file_is_not_also_reported_as_empty(write):
+    report = kb.validate([write("words: [KEEP, HOLD]\n")])
+    assert [d.code for d in report.diagnostics] == ["E002"]
