@@ -1,0 +1,315 @@
+"""``kb train``, ``kb activate`` and ``kb replicate``: the grounding network.
+
+This module is imported only when one of these commands runs, so it may import torch (through
+``net``) at the top.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, Literal, TypeVar, get_args, get_origin
+
+import click
+from tqdm import tqdm
+
+import kb
+import net
+from kb.cli.common import echo_json, format_option, load_base, paths_argument
+from kb.knowledge import KnowledgeBase
+from net import report
+from net.checkpoint import check_output_directory
+from net.config import Presentation
+from net.curriculum import Progress
+from net.figures import write_figures
+from net.summary import summarise
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+PAPER_FIGURES = {"BG": "fig3-BG.png", "HG1": "fig5-HG1.png", "HG2": "fig6-HG2.png"}
+"""The paper's figure numbers for the RMSE of each stage."""
+
+
+def config_options(command: F) -> F:
+    """A ``--option`` for every field of ``TrainingConfig``; given ones override ``--config``."""
+    for name, field in reversed(net.TrainingConfig.model_fields.items()):
+        flag = name.replace("_", "-")
+        text = f"{field.description} [default: {field.default}]"
+        if field.annotation is bool:
+            option = click.option(f"--{flag}/--no-{flag}", name, default=None, help=text)
+        elif get_origin(field.annotation) is Literal:
+            choices = click.Choice(get_args(field.annotation))
+            option = click.option(f"--{flag}", name, type=choices, default=None, help=text)
+        else:
+            option = click.option(f"--{flag}", name, type=field.annotation, default=None, help=text)
+        command = option(command)
+    return command
+
+
+def _overrides(settings: dict[str, Any]) -> dict[str, Any]:
+    return {name: value for name, value in settings.items() if value is not None}
+
+
+seeds_option = click.option(
+    "--seeds", "n_seeds", type=click.IntRange(min=1), help="How many seeds (networks) to train."
+)
+first_seed_option = click.option(
+    "--first-seed",
+    type=click.IntRange(min=0),
+    default=0,
+    show_default=True,
+    help="Seeds are FIRST, FIRST+1, …",
+)
+force_option = click.option(
+    "--force", is_flag=True, help="Overwrite a checkpoint already in the output directory."
+)
+quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+
+
+@click.command()
+@paths_argument
+@seeds_option
+@first_seed_option
+@click.option(
+    "--config",
+    "config_file",
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="A YAML file of training settings (see docs/network.md).",
+)
+@click.option(
+    "--out",
+    type=click.Path(file_okay=False, path_type=Path),
+    help="Where to write checkpoints, summary.json and figures [default: runs/<lexicon name>].",
+)
+@force_option
+@format_option("text", "json")
+@quiet_option
+@config_options
+def train(
+    paths: tuple[Path, ...],
+    n_seeds: int | None,
+    first_seed: int,
+    config_file: Path | None,
+    out: Path | None,
+    force: bool,
+    output_format: str,
+    quiet: bool,
+    **settings: Any,
+) -> None:
+    """Train the grounding network on a lexicon, level by level, once per seed.
+
+    Prints each stage's RMSE over seeds, retention and fidelity; writes a checkpoint per seed
+    (seed-K.safetensors and seed-K.json), summary.json and the RMSE figures to --out.
+    """
+    base = load_base(paths)
+    config = net.load_config(config_file, _overrides(settings))
+    out = out or Path("runs") / (base.lexicon.name or "lexicon")
+    check_output_directory(out, overwrite=force)
+    seeds = range(first_seed, first_seed + (n_seeds or 1))
+    with _progress(len(base.levels) * config.iterations, len(seeds), quiet) as progress:
+        started = time.perf_counter()
+        run = net.train(base, config, seeds, progress)
+        seconds = time.perf_counter() - started
+    summary = {**summarise(run), "seconds": round(seconds, 3)}
+    net.save_checkpoint(run, out, overwrite=force)
+    write_figures(run, out)
+    _write_json(out / "summary.json", summary)
+    if output_format == "json":
+        echo_json(summary)
+        return
+    click.echo(f"{base.lexicon.name}: {len(seeds)} seeds, {seconds:.1f} s\n")
+    click.echo(_levels_table(summary) + "\n")
+    click.echo("Retention: each level's RMSE after each stage\n")
+    click.echo(report.retention_table(summary) + "\n")
+    click.echo("Fidelity: fraction of words whose outputs above 0.5 are their expansion's\n")
+    click.echo(report.fidelity_table(summary) + "\n")
+    click.echo(f"wrote {len(seeds)} checkpoints, summary.json and figures to {out}")
+
+
+@click.command()
+@click.argument("word")
+@paths_argument
+@click.option(
+    "--checkpoint",
+    type=click.Path(path_type=Path),
+    required=True,
+    help="A directory written by kb train.",
+)
+@click.option("--seed", type=int, help="Which seed, when the checkpoint holds several.")
+@format_option("text", "json")
+def activate(
+    word: str, paths: tuple[Path, ...], checkpoint: Path, seed: int | None, output_format: str
+) -> None:
+    """The network's output for WORD: every primitive's activation, the ones above threshold,
+    and the primitives of WORD's symbolic expansion beside them."""
+    base = load_base(paths)
+    base[word]  # an unknown word fails here, with a suggestion
+    model = net.load_checkpoint(checkpoint, base, seed)
+    activations = model.activate(word)
+    active = model.active_primitives(word)
+    expansion = base.expand(word)
+    exact = set(active) == set(expansion.primitives)
+    if output_format == "json":
+        echo_json(
+            {
+                "word": word,
+                "level": kb.level_name(base.level_of(word)),
+                "seed": model.seed,
+                "threshold": net.ACTIVE_THRESHOLD,
+                "activations": activations,
+                "active": list(active),
+                "expansion": list(expansion.primitives),
+                "sequence": list(expansion.sequence),
+                "grounded_exactly": exact,
+            }
+        )
+        return
+    click.echo(f"{word} ({kb.level_name(base.level_of(word))}), seed {model.seed}")
+    width = max(map(len, activations))
+    for name, value in activations.items():
+        bar = "█" * round(20 * value)
+        mark = "  active" if value > net.ACTIVE_THRESHOLD else ""
+        click.echo(f"  {name:<{width}}  {value:.4f}  {bar:<20}{mark}")
+    click.echo(f"active:    {' '.join(active) or '(none)'}")
+    click.echo(f"expansion: {' '.join(expansion.primitives)}")
+    click.echo("grounded exactly" if exact else "NOT grounded exactly")
+
+
+@click.command()
+@seeds_option
+@first_seed_option
+@click.option(
+    "--out",
+    type=click.Path(file_okay=False, path_type=Path),
+    default=Path("runs/replication"),
+    show_default=True,
+    help="Where to write figures, tables and checkpoints.",
+)
+@click.option(
+    "--presentation",
+    type=click.Choice(get_args(Presentation)),
+    default=net.TrainingConfig().presentation,
+    show_default=True,
+    help="Order of the patterns (the paper does not say).",
+)
+@force_option
+@format_option("text", "json")
+@quiet_option
+def replicate(
+    n_seeds: int | None,
+    first_seed: int,
+    out: Path,
+    presentation: str,
+    force: bool,
+    output_format: str,
+    quiet: bool,
+) -> None:
+    """The paper's experiment: its lexicon and parameters, over many seeds (30 by default).
+
+    Prints Table I beside the paper's, the fraction of seeds meeting its claim (RMSE below
+    0.02 after 5,000 iterations of each stage), and retention and fidelity with and without
+    rehearsal. Writes Figs. 3, 5 and 6, the retention figures, replication.json and
+    replication.md, and checkpoints under published/ and rehearsal/.
+    """
+    base = kb.load()
+    seeds = range(first_seed, first_seed + (n_seeds or 30))
+    setups = {
+        "published": net.TrainingConfig(presentation=presentation),
+        "rehearsal": net.TrainingConfig(presentation=presentation, rehearse=True),
+    }
+    for setup in setups:
+        check_output_directory(out / setup, overwrite=force)
+    summaries = {}
+    for setup, config in setups.items():
+        total = len(base.levels) * config.iterations
+        with _progress(total, len(seeds), quiet, setup) as progress:
+            started = time.perf_counter()
+            run = net.train(base, config, seeds, progress)
+            seconds = time.perf_counter() - started
+        summaries[setup] = {**summarise(run), "seconds": round(seconds, 3)}
+        net.save_checkpoint(run, out / setup, overwrite=force)
+        _write_json(out / setup / "summary.json", summaries[setup])
+        names = PAPER_FIGURES if setup == "published" else {}
+        write_figures(run, out if setup == "published" else out / setup, names)
+    text = _replication_text(base, summaries)
+    (out / "replication.md").write_text(text + "\n", encoding="utf-8")
+    _write_json(out / "replication.json", summaries)
+    if output_format == "json":
+        echo_json(summaries)
+        return
+    click.echo(text)
+    click.echo(f"\nwrote figures, replication.md, replication.json and checkpoints to {out}")
+
+
+def _replication_text(base: KnowledgeBase, summaries: dict[str, Any]) -> str:
+    published = summaries["published"]
+    n = len(published["seeds"])
+    return "\n\n".join(
+        [
+            f"# Table I, {base.lexicon.name}: paper (one run) and ours ({n} seeds)",
+            report.table_i(published),
+            "## The paper's claim: RMSE below 0.02 after 5,000 iterations of each stage",
+            report.claim_table(published),
+            "## Retention without rehearsal (the paper's setup): each level's RMSE, stage by stage",
+            report.retention_table(published),
+            "## Fidelity without rehearsal: fraction of words grounded exactly",
+            report.fidelity_table(published),
+            "## Retention with rehearsal of earlier levels",
+            report.retention_table(summaries["rehearsal"]),
+            "## Fidelity with rehearsal",
+            report.fidelity_table(summaries["rehearsal"]),
+            "## At the end of the curriculum, without and with rehearsal",
+            report.comparison_table(summaries),
+        ]
+    )
+
+
+def _levels_table(summary: dict[str, Any]) -> str:
+    claim = summary["claim"]
+    rows = []
+    for level in summary["levels"]:
+        at = level["below_claim_at_claim_iteration"]
+        rows.append(
+            [
+                level["name"],
+                str(len(level["words"])),
+                report.spread(level["final_rmse"]),
+                f"{level['final_rmse']['median']:.6f}",
+                "—" if at is None else f"{100 * at:.0f}%",
+                f"{level['fidelity'][level['name']]:.3f}",
+            ]
+        )
+    header = [
+        "stage",
+        "words",
+        "final RMSE: mean ± sd",
+        "median",
+        f"< {claim['rmse']:g} at {claim['iteration']:,}",
+        "fidelity",
+    ]
+    return report.markdown(header, rows)
+
+
+@contextmanager
+def _progress(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> Iterator[Progress]:
+    """A progress bar on stderr (none when quiet or not a terminal), as a progress callback."""
+    desc = f"{label + ': ' if label else ''}{n_seeds} seed{'s' * (n_seeds > 1)}"
+    with tqdm(
+        total=iterations,
+        unit="it",
+        unit_scale=True,
+        desc=desc,
+        file=sys.stderr,
+        disable=True if quiet else None,
+        leave=False,
+    ) as bar:
+        yield bar.update
+
+
+def _write_json(path: Path, data: object) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")

@@ -1,0 +1,122 @@
+"""Every hyper-parameter of the network and its training, in one pydantic model.
+
+The defaults are the paper's (Sections III.B and IV.A, Table I). A YAML file sets any of them
+(``hidden: 12``, ``rehearse: true``); the command line overrides the file.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from kb.suggest import closest
+from net.errors import ConfigError
+
+Presentation = Literal["shuffled", "cyclic"]
+Combine = Literal["max", "mean", "sum-clipped"]
+
+
+class TrainingConfig(BaseModel):
+    """The network, the online backpropagation that trains it, and the grounding transfer.
+
+    >>> config = TrainingConfig(rehearse=True)
+    >>> (config.hidden, config.learning_rate, config.momentum, config.iterations, config.rehearse)
+    (8, 0.2, 0.9, 30000, True)
+    """
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    hidden: int = Field(8, ge=1, description="hidden sigmoid units")
+    slope: float = Field(1.0, gt=0, description="slope (lambda) of every sigmoid")
+    init_range: float = Field(
+        0.5, ge=0, description="weights and biases start uniform in [-init_range, init_range]"
+    )
+    learning_rate: float = Field(0.2, gt=0, description="learning rate (alpha)")
+    momentum: float = Field(0.9, ge=0, lt=1, description="momentum (beta)")
+    iterations: int = Field(30_000, ge=1, description="iterations (one pattern each) per level")
+    presentation: Presentation = Field(
+        "shuffled",
+        description="order of the patterns: 'shuffled' (every sweep a new random order, per "
+        "seed) or 'cyclic' (declaration order, over and over)",
+    )
+    combine: Combine = Field(
+        "max",
+        description="how the outputs of a description's words make the target: 'max' (the "
+        "union of their primitives), 'mean', or 'sum-clipped' (sum, clipped to 1)",
+    )
+    rehearse: bool = Field(
+        False,
+        description="train each level interleaved with every earlier level's patterns (not in "
+        "the paper)",
+    )
+    record_every: int = Field(
+        100, ge=1, description="iterations between two points of the RMSE curves"
+    )
+
+
+def load_config(
+    path: Path | None = None, overrides: Mapping[str, object] | None = None
+) -> TrainingConfig:
+    """The config in a YAML file (the paper's defaults if ``path`` is None), then ``overrides``.
+
+    Raises ``ConfigError`` with the file and line of an unknown key or a bad value.
+
+    >>> load_config(overrides={"hidden": 12}).hidden
+    12
+    """
+    values: dict[str, object] = {}
+    lines: dict[str, int] = {}
+    where = str(path) if path else "settings"
+    if path is not None:
+        values, lines = _read_yaml(path)
+    overrides = overrides or {}
+    values.update(overrides)
+    try:
+        return TrainingConfig(**values)
+    except ValidationError as error:
+        first = error.errors()[0]
+        key = str(first["loc"][0]) if first["loc"] else ""
+        from_file = key in lines and key not in overrides
+        at = f"{where}:{lines[key]}" if from_file else "settings" if key in overrides else where
+        if first["type"] == "extra_forbidden":
+            guess = closest(key, list(TrainingConfig.model_fields))
+            hint = f"did you mean {guess!r}?" if guess else f"known keys: {_known_keys()}"
+            raise ConfigError(at, f"unknown key {key!r}", hint) from None
+        raise ConfigError(at, f"{key}: {first['msg']}", f"{key} is the {_meaning(key)}") from None
+
+
+def _read_yaml(path: Path) -> tuple[dict[str, object], dict[str, int]]:
+    """The file's mapping and the line of each key."""
+    try:
+        text = path.read_text(encoding="utf-8")
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except OSError as error:
+        raise ConfigError(str(path), f"cannot read the file ({error.strerror or error})") from None
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        at = f"{path}:{mark.line + 1}" if mark else str(path)
+        raise ConfigError(at, "not valid YAML", str(getattr(error, "problem", error))) from None
+    if node is None:
+        return {}, {}
+    if not isinstance(node, yaml.MappingNode):
+        raise ConfigError(
+            f"{path}:{node.start_mark.line + 1}",
+            "a config is a mapping of keys to values",
+            f"for example 'hidden: 8'; known keys: {_known_keys()}",
+        )
+    data = yaml.safe_load(text)
+    lines = {str(key.value): key.start_mark.line + 1 for key, _ in node.value}
+    return {str(key): value for key, value in data.items()}, lines
+
+
+def _known_keys() -> str:
+    return ", ".join(TrainingConfig.model_fields)
+
+
+def _meaning(key: str) -> str:
+    field = TrainingConfig.model_fields.get(key)
+    return field.description if field and field.description else "setting"

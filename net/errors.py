@@ -1,0 +1,29 @@
+"""The errors ``net`` raises: a checkpoint that cannot be used, a training config that is wrong."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from kb.errors import KbError
+
+
+class CheckpointError(KbError):
+    """A checkpoint that is missing, damaged, or was trained on another lexicon."""
+
+    def __init__(self, path: Path, problem: str, hint: str = "") -> None:
+        self.path = path
+        self.problem = problem
+        self.hint = hint
+        super().__init__(f"{path}: {problem}" + (f"; {hint}" if hint else ""))
+
+
+class ConfigError(KbError):
+    """A training config with an unknown key or a value out of range, with where it is."""
+
+    exit_code = 2
+
+    def __init__(self, where: str, problem: str, hint: str = "") -> None:
+        self.where = where
+        self.problem = problem
+        self.hint = hint
+        super().__init__(f"{where}: {problem}" + (f"; {hint}" if hint else ""))

@@ -1,0 +1,87 @@
+"""PNG figures of a run, like the paper's Figs. 3, 5 and 6: RMSE over the iterations of a stage,
+the mean over seeds drawn, their spread shaded. Headless (matplotlib's Agg canvas, no pyplot).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from net.results import LevelResult, TrainingRun
+from net.summary import CLAIM_ITERATION, CLAIM_RMSE, PAPER_RMSE
+
+
+def stage_figure(level: LevelResult, path: Path, title: str | None = None) -> Path:
+    """The RMSE of ``level`` during its own stage, over every seed of the run."""
+    figure = Figure(figsize=(6.4, 4.0), layout="constrained")
+    axes = figure.add_subplot()
+    _spread(axes, level.iterations, level.curves[:, -1], "C0", f"{level.name} words")
+    axes.axhline(CLAIM_RMSE, color="grey", linestyle="--", linewidth=0.8, label="0.02")
+    axes.axvline(CLAIM_ITERATION, color="grey", linestyle=":", linewidth=0.8)
+    if level.name in PAPER_RMSE:
+        axes.plot(level.iterations[-1], PAPER_RMSE[level.name], "k*", label="paper, end of stage")
+    n = level.curves.shape[0]
+    axes.set_title(title or f"RMSE during the {level.name} stage ({n} seeds)")
+    _finish(axes, "iteration of the stage")
+    return _save(figure, path)
+
+
+def retention_figure(run: TrainingRun, path: Path, title: str | None = None) -> Path:
+    """Every level's RMSE through the whole curriculum, from the stage that teaches it on: how
+    much each later stage undoes."""
+    figure = Figure(figsize=(8.0, 4.2), layout="constrained")
+    axes = figure.add_subplot()
+    offset = 0
+    for stage in run.levels:
+        for j, earlier in enumerate(run.levels[: stage.level.index + 1]):
+            label = earlier.name if stage is earlier else None
+            _spread(axes, offset + stage.iterations, stage.curves[:, j], f"C{j}", label)
+        offset += run.config.iterations
+        axes.axvline(offset, color="grey", linewidth=0.6)
+    axes.axhline(CLAIM_RMSE, color="grey", linestyle="--", linewidth=0.8)
+    setup = "with rehearsal" if run.config.rehearse else "without rehearsal"
+    axes.set_title(title or f"Each level's RMSE through the curriculum, {setup}")
+    _finish(axes, "iteration of the curriculum")
+    return _save(figure, path)
+
+
+def write_figures(
+    run: TrainingRun, directory: Path, names: Mapping[str, str] | None = None
+) -> list[Path]:
+    """A stage figure per level (``rmse-<LEVEL>.png`` unless ``names`` maps the level to a
+    file name) and ``retention.png``."""
+    names = names or {}
+    paths = [
+        stage_figure(level, directory / names.get(level.name, f"rmse-{level.name}.png"))
+        for level in run.levels
+    ]
+    return [*paths, retention_figure(run, directory / names.get("retention", "retention.png"))]
+
+
+def _spread(axes: Axes, x: np.ndarray, curves: np.ndarray, color: str, label: str | None) -> None:
+    """The median over seeds (the mean dashed), the quartiles shaded dark, the range light."""
+    low, q1, median, q3, high = np.quantile(curves, [0.0, 0.25, 0.5, 0.75, 1.0], axis=0)
+    axes.fill_between(x, low, high, color=color, alpha=0.15, linewidth=0)
+    axes.fill_between(x, q1, q3, color=color, alpha=0.3, linewidth=0)
+    axes.plot(x, median, color=color, linewidth=1.2, label=label)
+    axes.plot(x, curves.mean(axis=0), color=color, linewidth=0.8, linestyle="--")
+
+
+def _finish(axes: Axes, xlabel: str) -> None:
+    axes.set_yscale("log")
+    axes.set_xlabel(xlabel)
+    axes.set_ylabel("RMSE: median, mean (dashed), quartiles, range")
+    axes.grid(True, which="both", alpha=0.2)
+    axes.legend(loc="upper right", fontsize="small")
+
+
+def _save(figure: Figure, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    FigureCanvasAgg(figure)
+    figure.savefig(path, dpi=120)
+    return path

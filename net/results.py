@@ -1,0 +1,89 @@
+"""What a training run gives, for every seed at once: curves, final errors, retention, fidelity."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from kb.knowledge import Level
+from net.config import TrainingConfig
+from net.model import GroundedNet
+
+
+@dataclass(frozen=True)
+class LevelResult:
+    """One stage of the curriculum (BG, HG1, …), every seed of the run along the first axis.
+
+    Errors are RMSEs over a level's patterns: the square root of the mean, over its words and
+    all output units, of (output - target)^2, with the targets the level was trained on.
+    """
+
+    level: Level
+    iterations: np.ndarray
+    """The iterations of this stage at which the curves are sampled (0 first)."""
+    curves: np.ndarray
+    """(seeds, levels so far, samples): RMSE of every level up to this one during this stage."""
+    retention: np.ndarray
+    """(seeds, levels so far): RMSE of every level up to this one at the end of this stage;
+    the last column is this level's final RMSE."""
+    exact: tuple[np.ndarray, ...]
+    """For every level up to this one, (seeds, its words): whether the outputs above 0.5 at the
+    end of this stage are exactly the primitives of the word's symbolic expansion."""
+    target_exact: np.ndarray
+    """(seeds, words): whether the target each word was trained on had exactly its expansion's
+    primitives above 0.5 (always so for BG; grounding transfer can blur it)."""
+
+    @property
+    def name(self) -> str:
+        return self.level.name
+
+    @property
+    def final_rmse(self) -> np.ndarray:
+        """(seeds,): this level's RMSE at the end of its stage."""
+        return self.retention[:, -1]
+
+    @property
+    def fidelity(self) -> np.ndarray:
+        """(seeds, levels so far): the fraction of each level's words grounded exactly."""
+        return np.stack([exact.mean(axis=1) for exact in self.exact], axis=1)
+
+    def rmse_at(self, iteration: int) -> np.ndarray | None:
+        """(seeds,): this level's RMSE at ``iteration`` of its stage, if it was sampled there."""
+        found = np.flatnonzero(self.iterations == iteration)
+        return self.curves[:, -1, found[0]] if len(found) else None
+
+
+@dataclass(frozen=True)
+class TrainingRun:
+    """A lexicon's curriculum trained once per seed: the results and the final weights."""
+
+    config: TrainingConfig
+    seeds: tuple[int, ...]
+    lexicon_name: str
+    lexicon_hash: str
+    words: tuple[str, ...]
+    """The input units."""
+    primitives: tuple[str, ...]
+    """The output units."""
+    levels: tuple[LevelResult, ...]
+    weights: dict[str, np.ndarray]
+    """``GroundedNet`` state dicts, stacked: each tensor has the seeds along its first axis."""
+
+    def position(self, seed: int) -> int:
+        """Where ``seed`` is along the first axis of every array."""
+        if seed not in self.seeds:
+            raise KeyError(f"seed {seed} is not in this run (seeds {list(self.seeds)})")
+        return self.seeds.index(seed)
+
+    def network(self, seed: int) -> GroundedNet:
+        """The trained network of ``seed``."""
+        k = self.position(seed)
+        net = GroundedNet(
+            self.words, self.primitives, self.config, seed=seed, lexicon_hash=self.lexicon_hash
+        )
+        net.load_state_dict(
+            {name: torch.from_numpy(array[k]) for name, array in self.weights.items()}
+        )
+        return net

@@ -1,0 +1,76 @@
+"""The targets of each level: direct grounding for the primitives, grounding transfer above.
+
+The targets of a defined word come from the network's own outputs for its description words
+(forwarded with learning off), not from the symbolic expansion: that is the point of the
+model. ``kb``'s expansion only judges the result (``expected_primitives``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from kb.knowledge import KnowledgeBase
+from net.config import Combine
+
+COMBINE: dict[Combine, Callable[[np.ndarray], np.ndarray]] = {
+    "max": lambda outputs: outputs.max(axis=-2),
+    "mean": lambda outputs: outputs.mean(axis=-2),
+    "sum-clipped": lambda outputs: np.minimum(outputs.sum(axis=-2), 1.0),
+}
+"""How the stored outputs of a description's words, shape (..., words, primitives), become one
+target: ``max`` is the union of their primitives, ``mean`` their average, ``sum-clipped`` their
+sum clipped to 1."""
+
+
+def ground_directly(base: KnowledgeBase, words: Sequence[str]) -> np.ndarray:
+    """Basic grounding: each primitive's target is its own output unit, shape (words, primitives).
+
+    >>> import kb
+    >>> ground_directly(kb.load(), ["GRASP"]).nonzero()[1].tolist()
+    [2]
+    """
+    outputs = [word.name for word in base.primitives]
+    targets = np.zeros((len(words), len(outputs)))
+    for row, word in enumerate(words):
+        targets[row, outputs.index(word)] = 1.0
+    return targets
+
+
+def transfer_targets(
+    base: KnowledgeBase,
+    words: Sequence[str],
+    activate: Callable[[np.ndarray], np.ndarray],
+    combine: Combine = "max",
+) -> np.ndarray:
+    """Grounding transfer: for each word, its description words' outputs, combined.
+
+    ``activate`` maps input units to the networks' outputs, learning off, shape
+    (networks, units, primitives); the result is (networks, words, primitives).
+
+    >>> import kb
+    >>> base = kb.loads("primitives: {GRASP: grasp, STOP: stop}\\nwords: {KEEP: GRASP and STOP}")
+    >>> identity = lambda units: np.eye(2)[None, units]  # a network that knows its primitives
+    >>> transfer_targets(base, ["KEEP"], identity).tolist()
+    [[[1.0, 1.0]]]
+    """
+    described = [base[word].description for word in words]
+    units = sorted({base.index(used) for description in described for used in description})
+    stored = activate(np.array(units, dtype=np.int64))
+    column = {unit: i for i, unit in enumerate(units)}
+    targets = np.empty((stored.shape[0], len(words), stored.shape[2]))
+    for row, description in enumerate(described):
+        parts = [column[base.index(used)] for used in description]
+        targets[:, row] = COMBINE[combine](stored[:, parts])
+    return targets
+
+
+def expected_primitives(base: KnowledgeBase, words: Sequence[str]) -> np.ndarray:
+    """Which output units each word should activate: the primitives of its symbolic expansion
+    (``kb expand``), shape (words, primitives), boolean."""
+    outputs = {word.name: i for i, word in enumerate(base.primitives)}
+    expected = np.zeros((len(words), len(outputs)), dtype=bool)
+    for row, word in enumerate(words):
+        expected[row, [outputs[name] for name in base.expand(word).primitives]] = True
+    return expected
