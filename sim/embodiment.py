@@ -1,0 +1,288 @@
+"""The embodiment interface: a robot in the world, its arm, hand and face, as motor programs see
+it. iCub (:mod:`sim.icub`) and the Franka Panda (:mod:`sim.panda`) implement it; the motor
+programs (:mod:`sim.programs`) are written once against it.
+
+Poses are in the world frame; the tool frame is the point of the hand that reaches targets
+(iCub's palm frame, the Panda's point between the fingertips). Orientations of the hand come
+from the embodiment, for each way a program uses the hand (from above, pushing, pulling).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import numpy as np
+
+from sim.face import Face
+from sim.kinematics import Kinematics, Pose
+from sim.motion import JointMove, Motion
+from sim.world import World
+
+LINE_STEP = 0.01
+"""m between the waypoints of a straight-line move of the hand."""
+
+REACH_TOLERANCE = 0.005
+"""m: inverse kinematics farther than this from a target means the target is out of reach."""
+
+ORIENTATION_TOLERANCE = 0.1
+"""rad: the same, for the hand's orientation."""
+
+
+CONTACT_MARGIN = 0.003
+"""m: planned postures keep the arm this far from the table and the object."""
+
+
+class Unreachable(Exception):
+    """A hand target the arm cannot reach; the motor program turns it into a failed outcome."""
+
+
+@dataclass(frozen=True)
+class Step:
+    """A target of the hand: reach ``target`` within ``tolerance`` (m), or stop early as soon
+    as ``until`` holds (e.g. on contact)."""
+
+    description: str
+    target: Pose
+    until: Callable[[], bool] | None = None
+    tolerance: float = 0.01
+    approach: bool = False
+    """The hand must stay clear of the object all the way (it is not meant to touch it yet)."""
+
+
+class Embodiment(ABC):
+    """A robot loaded into ``world`` at its home posture, motors holding that posture."""
+
+    name: ClassVar[str]
+    origin: ClassVar[tuple[float, float]]
+    """(x, y) from which the object's distance is measured (further: push; nearer: pull)."""
+    max_speed: ClassVar[float] = 1.0
+    """rad/s: the peak joint speed of arm moves."""
+    has_fingers: ClassVar[bool]
+
+    def __init__(self, world: World) -> None:
+        self.world = world
+        self.client: Any = world.client
+        self.body = self._load()
+        count = self.client.getNumJoints(self.body)
+        self.movable = np.array(
+            [
+                j
+                for j in range(count)
+                if self.client.getJointInfo(self.body, j)[2] != self.client.JOINT_FIXED
+            ]
+        )
+        self.names = [self.client.getJointInfo(self.body, j)[1].decode() for j in self.movable]
+        self.index = {name: i for i, name in enumerate(self.names)}
+        self.targets = np.zeros(len(self.movable))
+        for name, value in self.home_posture().items():
+            self.targets[self.index[name]] = value
+        for joint, value in zip(self.movable, self.targets, strict=True):
+            self.client.resetJointState(self.body, int(joint), float(value))
+        self.forces = self._forces()
+        self.arm = np.array([self.index[name] for name in self.arm_joints()])
+        self.kinematics = self._kinematics()
+        self.kinematics.add_obstacles(world.scene)
+        self.face = self._face()
+        self.hand_points = self._hand_hull()
+        self.apply()
+
+    # What each embodiment provides.
+
+    @abstractmethod
+    def _load(self) -> int:
+        """Load the robot into the world; its body id."""
+
+    @abstractmethod
+    def _kinematics(self) -> Kinematics:
+        """The kinematic twin used for inverse kinematics."""
+
+    @abstractmethod
+    def _face(self) -> Face:
+        """Where the robot shows its expressions."""
+
+    @abstractmethod
+    def _forces(self) -> np.ndarray:
+        """The maximum motor force or torque of each movable joint."""
+
+    @abstractmethod
+    def home_posture(self) -> dict[str, float]:
+        """Joint positions of the home posture (joints not named stay at 0)."""
+
+    @abstractmethod
+    def arm_joints(self) -> tuple[str, ...]:
+        """The joints that inverse kinematics moves (trunk and acting arm)."""
+
+    @abstractmethod
+    def hand_links(self) -> tuple[int, ...]:
+        """Links whose contact with the object counts as the hand touching it."""
+
+    @abstractmethod
+    def palm_down(self, yaw: float) -> np.ndarray:
+        """The hand's quaternion held from above, turned by ``yaw`` (rad) about the vertical."""
+
+    @abstractmethod
+    def yaws(self, use: str, direction: float) -> list[float]:
+        """Hand yaws to try, best first, for ``use`` ("grasp", "push" or "pull") when the
+        hand works along horizontal ``direction`` (rad, 0 is +x)."""
+
+    @abstractmethod
+    def away_pose(self) -> Pose:
+        """MOVE_ARM_AWAY's target: the hand stretched out, away from the body."""
+
+    @abstractmethod
+    def toward_pose(self) -> Pose:
+        """MOVE_ARM_TOWARD's target: the hand drawn in, toward the body."""
+
+    @abstractmethod
+    def open_hand(self) -> list[Motion]:
+        """Motions that open the hand (and so let go of anything held)."""
+
+    @abstractmethod
+    def close_hand(self) -> list[Motion]:
+        """Motions that close the hand (and so take hold of an object between the fingers)."""
+
+    @abstractmethod
+    def holding(self) -> bool:
+        """Whether the object is held by the hand now."""
+
+    @abstractmethod
+    def hand_closed(self) -> bool:
+        """Whether the hand is closed (fingers at their closed target or closed on an object)."""
+
+    @abstractmethod
+    def grasp_descent(self, half: float) -> tuple[float, Callable[[], bool] | None]:
+        """How far below the top of an object of half-size ``half`` the hand's lowest point
+        goes down to grasp it, and the condition that stops the descent early (if any)."""
+
+    def hand_note(self) -> str:
+        """What the hand programs' outcome should add about how the hand works (may be empty)."""
+        return ""
+
+    def home_tool_pose(self) -> Pose:
+        """Where the tool frame is at the home posture."""
+        return self.kinematics.tool_pose(self._home_vector())
+
+    def _home_vector(self) -> np.ndarray:
+        home = np.zeros(len(self.movable))
+        for name, value in self.home_posture().items():
+            home[self.index[name]] = value
+        return home
+
+    # Shared machinery.
+
+    def apply(self) -> None:
+        """Send the joint targets to the motors (position control, bounded force)."""
+        self.client.setJointMotorControlArray(
+            self.body,
+            self.movable.tolist(),
+            self.client.POSITION_CONTROL,
+            targetPositions=self.targets.tolist(),
+            forces=self.forces.tolist(),
+        )
+
+    def joint_positions(self) -> np.ndarray:
+        """Measured positions of the movable joints."""
+        states = self.client.getJointStates(self.body, self.movable.tolist())
+        return np.array([state[0] for state in states])
+
+    def joint_velocities(self) -> np.ndarray:
+        """Measured velocities of the movable joints."""
+        states = self.client.getJointStates(self.body, self.movable.tolist())
+        return np.array([state[1] for state in states])
+
+    def tool_pose(self) -> Pose:
+        """Where the tool frame is now (measured)."""
+        return self.kinematics.tool_pose(self.joint_positions())
+
+    def touching(self) -> bool:
+        """Whether any hand link is in contact with the object."""
+        if self.world.object is None:
+            return False
+        return any(
+            self.client.getContactPoints(self.body, self.world.object, link, -1)
+            for link in self.hand_links()
+        )
+
+    def extent(self, orientation: np.ndarray, axis: np.ndarray) -> float:
+        """How far the hand reaches from the tool frame along world ``axis`` (a unit vector)
+        when held at ``orientation``: the support of its collision hull."""
+        rotation = np.array(self.client.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        return float((self.hand_points @ rotation.T @ axis).max())
+
+    def _hand_hull(self) -> np.ndarray:
+        """The vertices of the hand links' collision hulls, in the tool frame, as now posed."""
+        tool_position, tool_orientation = self.tool_pose()
+        inverse = self.client.invertTransform(tool_position.tolist(), tool_orientation.tolist())
+        points = []
+        for link in self.hand_links():
+            state = self.client.getLinkState(self.body, link, computeForwardKinematics=True)
+            for vertex in self.client.getMeshData(self.body, link)[1]:
+                world = self.client.multiplyTransforms(state[4], state[5], vertex, (0, 0, 0, 1))
+                local = self.client.multiplyTransforms(*inverse, world[0], (0, 0, 0, 1))
+                points.append(local[0])
+        return np.array(points)
+
+    def _blocked(self, positions: np.ndarray, approach: bool) -> str:
+        """Why the arm at ``positions`` would be in the way (empty if it would not): the arm
+        may touch neither table nor object, the hand not the table, nor the object when
+        ``approach``; a held object goes with the hand."""
+        hand = set(self.hand_links())
+        links = [int(self.movable[i]) for i in self.arm]
+        for link, obstacle in sorted(self.kinematics.contacts(positions, links, CONTACT_MARGIN)):
+            if obstacle == "object" and (self.holding() or (link in hand and not approach)):
+                continue
+            part = "the hand" if link in hand else "the arm"
+            return f"{part} would touch the {obstacle}"
+        return ""
+
+    def plan(self, steps: Sequence[Step]) -> list[JointMove]:
+        """Joint moves that take the hand through ``steps`` in turn, each along a straight
+        line (waypoints every centimetre, each solved from the one before).
+
+        Planned from the commanded posture, before anything moves; raises ``Unreachable``
+        when some point of the way is out of the arm's reach.
+        """
+        q = self.targets.copy()
+        here = self.kinematics.tool_pose(q)
+        if self.world.object is not None:
+            self.kinematics.place_object(
+                self.client.getBasePositionAndOrientation(self.world.object)
+            )
+        moves = []
+        for step in steps:
+            count = max(1, int(np.ceil(np.linalg.norm(step.target[0] - here[0]) / LINE_STEP)))
+            path = [q[self.arm]]
+            for k in range(1, count + 1):
+                point = (
+                    here[0] + (step.target[0] - here[0]) * k / count,
+                    np.array(self.client.getQuaternionSlerp(here[1], step.target[1], k / count)),
+                )
+                solution = self.kinematics.solve(point, q, position_tolerance=REACH_TOLERANCE / 2)
+                if not solution.within(REACH_TOLERANCE, ORIENTATION_TOLERANCE):
+                    where = ", ".join(f"{value:.2f}" for value in point[0])
+                    raise Unreachable(
+                        f"{step.description}: ({where}) is out of the arm's reach"
+                        f" ({solution.position_error * 100:.1f} cm short)"
+                    )
+                blocked = self._blocked(solution.positions, step.approach)
+                if blocked:
+                    where = ", ".join(f"{value:.2f}" for value in point[0])
+                    raise Unreachable(f"{step.description}: at ({where}) {blocked}")
+                q = solution.positions
+                path.append(q[self.arm])
+            here = step.target
+            moves.append(
+                JointMove(
+                    step.description,
+                    self.arm,
+                    np.array(path),
+                    self.max_speed,
+                    tool_target=step.target,
+                    tolerance=step.tolerance,
+                    until=step.until,
+                )
+            )
+        return moves

@@ -1,0 +1,177 @@
+"""Inverse kinematics on a kinematic twin: a copy of the robot in its own PyBullet client.
+
+PyBullet's solver (damped least squares) is run repeatedly, each time from the twin's last
+answer, until the tool frame is within tolerance; moving the twin never disturbs the
+simulated robot, whose joints are only ever driven by its motors.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from sim.physics import connect, native_output_silenced
+from sim.scene import Scene
+from sim.world import build_object, build_table
+
+Pose = tuple[np.ndarray, np.ndarray]
+"""A position (x, y, z) and an orientation quaternion (x, y, z, w), in the world frame."""
+
+
+@dataclass(frozen=True)
+class Solution:
+    """Joint positions (one per movable joint) and how far the tool frame ends from its target."""
+
+    positions: np.ndarray
+    position_error: float
+    orientation_error: float
+
+    def within(self, position_tolerance: float, orientation_tolerance: float) -> bool:
+        """Whether both errors are within the given tolerances (m, rad)."""
+        return (
+            self.position_error <= position_tolerance
+            and self.orientation_error <= orientation_tolerance
+        )
+
+
+def orientation_distance(a: Sequence[float], b: Sequence[float]) -> float:
+    """The angle (rad) of the rotation between two unit quaternions.
+
+    >>> round(orientation_distance((0, 0, 0, 1), (0, 0, 0.7071068, 0.7071068)), 4)
+    1.5708
+    """
+    dot = min(1.0, abs(float(np.dot(a, b))))
+    return 2.0 * float(np.arccos(dot))
+
+
+class Kinematics:
+    """The twin of a robot: the same URDF, loaded with the same flags, never stepped.
+
+    ``tool`` is the tool frame as an offset (position, quaternion) in the frame of link
+    ``link``; ``damping`` weighs each movable joint in the solver (a large value keeps a joint
+    nearly still).
+    """
+
+    def __init__(
+        self,
+        urdf: str,
+        base: Pose,
+        flags: int,
+        link: int,
+        tool: Pose,
+        damping: Sequence[float],
+    ) -> None:
+        self.client: Any = connect()
+        with native_output_silenced():
+            self.body = self.client.loadURDF(urdf, base[0], base[1], useFixedBase=True, flags=flags)
+        self.link = link
+        self.tool = (np.asarray(tool[0], dtype=float), np.asarray(tool[1], dtype=float))
+        self.movable = [
+            j
+            for j in range(self.client.getNumJoints(self.body))
+            if self.client.getJointInfo(self.body, j)[2] != self.client.JOINT_FIXED
+        ]
+        infos = [self.client.getJointInfo(self.body, j) for j in self.movable]
+        self.lower = np.array([info[8] for info in infos])
+        self.upper = np.array([info[9] for info in infos])
+        self.damping = list(damping)
+        self.obstacles: dict[str, int] = {}
+        assert len(self.damping) == len(self.movable), "one damping value per movable joint"
+
+    def close(self) -> None:
+        """Disconnect the twin's client."""
+        self.client.disconnect()
+
+    def add_obstacles(self, scene: Scene) -> None:
+        """Copy the scene's table (and its object, if any) into the twin, for ``contacts``."""
+        self.obstacles["table"] = build_table(self.client, scene)
+        if scene.object is not None:
+            self.obstacles["object"] = build_object(self.client, scene, (0.0, 0.0))
+
+    def place_object(self, pose: Pose) -> None:
+        """Put the twin's object where the real one is."""
+        self.client.resetBasePositionAndOrientation(self.obstacles["object"], *pose)
+
+    def contacts(
+        self, positions: np.ndarray, links: Sequence[int], margin: float
+    ) -> set[tuple[int, str]]:
+        """(link, obstacle) pairs closer than ``margin`` (m) with the joints at ``positions``,
+        for the given links of the robot."""
+        self._set(positions)
+        found = set()
+        for name, obstacle in self.obstacles.items():
+            for link in links:
+                if self.client.getClosestPoints(self.body, obstacle, margin, linkIndexA=link):
+                    found.add((link, name))
+        return found
+
+    def _set(self, positions: np.ndarray) -> None:
+        for joint, value in zip(self.movable, positions, strict=True):
+            self.client.resetJointState(self.body, joint, float(value))
+
+    def tool_pose(self, positions: np.ndarray) -> Pose:
+        """Where the tool frame is when the joints are at ``positions``."""
+        self._set(positions)
+        state = self.client.getLinkState(self.body, self.link, computeForwardKinematics=True)
+        position, orientation = self.client.multiplyTransforms(
+            state[4], state[5], self.tool[0], self.tool[1]
+        )
+        return np.array(position), np.array(orientation)
+
+    def link_target(self, target: Pose) -> Pose:
+        """The pose of link ``link`` that puts the tool frame at ``target``."""
+        inverse = self.client.invertTransform(self.tool[0], self.tool[1])
+        position, orientation = self.client.multiplyTransforms(
+            target[0], target[1], inverse[0], inverse[1]
+        )
+        return np.array(position), np.array(orientation)
+
+    def solve(
+        self,
+        target: Pose,
+        seed: np.ndarray,
+        position_tolerance: float = 0.002,
+        orientation_tolerance: float = 0.05,
+        rounds: int = 40,
+    ) -> Solution:
+        """Joint positions that put the tool frame at ``target``, starting from ``seed``.
+
+        Each round runs PyBullet's solver from the previous round's answer (clipped to the
+        joint limits); the best answer is returned with its remaining error, so the caller
+        decides whether the target was reachable.
+        """
+        link_position, link_orientation = self.link_target(target)
+        current = np.clip(np.asarray(seed, dtype=float), self.lower, self.upper)
+        best: Solution | None = None
+        for _ in range(rounds):
+            self._set(current)
+            answer = self.client.calculateInverseKinematics(
+                self.body,
+                self.link,
+                link_position.tolist(),
+                link_orientation.tolist(),
+                jointDamping=self.damping,
+                maxNumIterations=20,
+                residualThreshold=1e-6,
+            )
+            current = np.clip(np.array(answer), self.lower, self.upper)
+            position, orientation = self.tool_pose(current)
+            solution = Solution(
+                current,
+                float(np.linalg.norm(position - target[0])),
+                orientation_distance(orientation, target[1]),
+            )
+            if best is None or _score(solution) < _score(best):
+                best = solution
+            if solution.within(position_tolerance, orientation_tolerance):
+                break
+        assert best is not None
+        return best
+
+
+def _score(solution: Solution) -> float:
+    # A centimetre of position counts as much as about 0.1 rad of orientation.
+    return solution.position_error + 0.1 * solution.orientation_error

@@ -1,0 +1,127 @@
+"""The action queue, in the manner of iCub's actionPrimitives library.
+
+``push_action(name)`` appends a motor program, ``push_wait(seconds)`` a wait state, ``clear()``
+drops what has not run. ``run()`` is the step loop: it runs the head of the queue, one physics
+step at a time, motion after motion until the program is over (each motion ends when it is
+done within tolerance or its timeout passes), records the program's checked outcome, then
+takes the next action.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+from sim.embodiment import Embodiment
+from sim.episode import ActionRecord
+from sim.motion import Hold, Motion, MotionResult
+from sim.programs import MOTOR_PROGRAMS, Outcome, Program
+from sim.world import World
+
+WAIT = "wait"
+"""The name a wait state has in the episode."""
+
+
+class Observer(Protocol):
+    """Something that looks at the world after every physics step (a camera, a recorder)."""
+
+    def observe(self, world: World, body: Embodiment) -> None:
+        """Called after each physics step."""
+
+
+@dataclass(frozen=True)
+class _Queued:
+    name: str
+    wait: float | None = None
+
+
+class ActionQueue:
+    """Actions waiting to run on ``body`` in ``world``; ``observers`` see every step."""
+
+    def __init__(self, world: World, body: Embodiment, observers: Sequence[Observer] = ()) -> None:
+        self.world = world
+        self.body = body
+        self.observers = list(observers)
+        self._queue: deque[_Queued] = deque()
+
+    def __len__(self) -> int:
+        return len(self._queue)
+
+    def push_action(self, name: str) -> None:
+        """Append motor program ``name``; ``KeyError`` if there is none of that name."""
+        if name not in MOTOR_PROGRAMS:
+            raise KeyError(name)
+        self._queue.append(_Queued(name))
+
+    def push_wait(self, seconds: float) -> None:
+        """Append a wait state: the robot keeps its posture for ``seconds``."""
+        self._queue.append(_Queued(WAIT, seconds))
+
+    def clear(self) -> None:
+        """Drop every action that has not run yet."""
+        self._queue.clear()
+
+    def run(self, stop_on_failure: bool = False) -> list[ActionRecord]:
+        """Run the queue until it is empty; one record per action, in order.
+
+        With ``stop_on_failure`` the first failed outcome clears the queue: the actions that
+        did not run are recorded with ``ran`` false and the reason.
+        """
+        records: list[ActionRecord] = []
+        while self._queue:
+            item = self._queue.popleft()
+            start = self.world.time
+            program = (
+                _wait(item.wait) if item.wait is not None else MOTOR_PROGRAMS[item.name](self.body)
+            )
+            outcome = self._drive(program)
+            records.append(
+                ActionRecord(
+                    item.name,
+                    start,
+                    self.world.time,
+                    outcome.achieved,
+                    outcome.reason,
+                    measured=dict(outcome.measured),
+                )
+            )
+            if stop_on_failure and not outcome.achieved:
+                skipped = [queued.name for queued in self._queue]
+                self.clear()
+                now = self.world.time
+                records.extend(
+                    ActionRecord(name, now, now, False, f"not run: {item.name} failed", ran=False)
+                    for name in skipped
+                )
+        return records
+
+    def _drive(self, program: Program) -> Outcome:
+        """Run one program's motions on the physics, step by step, to its outcome."""
+        try:
+            motion = next(program)
+            while True:
+                result = self._run_motion(motion)
+                motion = program.send(result)
+        except StopIteration as finished:
+            return finished.value
+
+    def _run_motion(self, motion: Motion) -> MotionResult:
+        started = self.world.time
+        while True:
+            elapsed = self.world.time - started
+            result = motion.tick(self.body, elapsed)
+            if result is not None:
+                return result
+            if elapsed >= motion.timeout:
+                return motion.timed_out(self.body)
+            self.body.apply()
+            self.world.step()
+            for observer in self.observers:
+                observer.observe(self.world, self.body)
+
+
+def _wait(seconds: float) -> Program:
+    yield Hold("wait", seconds)
+    return Outcome(True, f"waited {seconds:g} s")

@@ -1,0 +1,160 @@
+"""What stands in front of the robot: a table and (usually) one object, read from YAML.
+
+Coordinates are the world's, in metres: the robot sits at the origin facing +x, +y is its left,
+z is up. A scene file gives any subset of the fields below; the rest keep their defaults::
+
+    table: {height: 0.55, near_edge: 0.12, size: [0.5, 0.8]}
+    object:
+      shape: cube            # cube, sphere or cylinder
+      size: 0.05             # edge or diameter
+      mass: 0.1
+      colour: [0.85, 0.1, 0.1, 1]
+      friction: 0.8
+      region: {x: [0.24, 0.28], y: [-0.16, -0.10]}   # where a seed may place it
+      position: [0.26, -0.13]                       # or exactly here (no randomness)
+
+``object: null`` leaves the table empty. Nothing here imports PyBullet.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from sim.errors import SceneError
+
+Pair = tuple[float, float]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class Table(_Frozen):
+    """A table top in front of the robot; its edge nearest the robot is at ``near_edge``."""
+
+    height: float = Field(0.55, gt=0.2, lt=1.2, description="top surface above the floor (m)")
+    near_edge: float = Field(0.12, ge=0.0, description="x of the edge nearest the robot (m)")
+    size: Pair = Field((0.5, 0.8), description="extent along x and y (m)")
+    thickness: float = Field(0.03, gt=0.0)
+
+    @property
+    def centre(self) -> tuple[float, float, float]:
+        """The centre of the table top slab."""
+        return (self.near_edge + self.size[0] / 2, 0.0, self.height - self.thickness / 2)
+
+    def covers(self, x: float, y: float) -> bool:
+        """Whether the point (x, y) is above the table top.
+
+        >>> Table().covers(0.3, 0.0), Table().covers(0.05, 0.0)
+        (True, False)
+        """
+        return self.near_edge <= x <= self.near_edge + self.size[0] and abs(y) <= self.size[1] / 2
+
+
+class Region(_Frozen):
+    """A rectangle on the table where a seed may place the object."""
+
+    x: Pair = (0.24, 0.28)
+    y: Pair = (-0.16, -0.10)
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Region:
+        if self.x[0] > self.x[1] or self.y[0] > self.y[1]:
+            raise ValueError("each range of the region is [low, high]")
+        return self
+
+
+class SceneObject(_Frozen):
+    """The object the robot acts on."""
+
+    shape: Literal["cube", "sphere", "cylinder"] = "cube"
+    size: float = Field(0.05, gt=0.01, le=0.12, description="edge or diameter (m)")
+    mass: float = Field(0.1, gt=0.0, le=2.0, description="kg")
+    colour: tuple[float, float, float, float] = (0.85, 0.1, 0.1, 1.0)
+    friction: float = Field(0.8, ge=0.0)
+    region: Region = Region()
+    position: Pair | None = None
+
+    def place(self, rng: np.random.Generator) -> Pair:
+        """Where the object starts: ``position`` if given, else uniform in ``region``.
+
+        >>> obj = SceneObject()
+        >>> obj.place(np.random.default_rng(0)) == obj.place(np.random.default_rng(0))
+        True
+        """
+        if self.position is not None:
+            return self.position
+        x, y = rng.uniform(
+            (self.region.x[0], self.region.y[0]), (self.region.x[1], self.region.y[1])
+        )
+        return (float(x), float(y))
+
+
+class Scene(_Frozen):
+    """A table and at most one object."""
+
+    table: Table = Table()
+    object: SceneObject | None = SceneObject()
+
+    @model_validator(mode="after")
+    def _object_on_table(self) -> Scene:
+        if self.object is not None:
+            region = self.object.region
+            corners = [(x, y) for x in region.x for y in region.y]
+            if self.object.position is not None:
+                corners = [self.object.position]
+            if not all(self.table.covers(x, y) for x, y in corners):
+                raise ValueError("the object's position or region lies outside the table top")
+        return self
+
+
+def load_scene(path: Path) -> Scene:
+    """The scene in a YAML file; a ``SceneError`` with the line of the first bad field.
+
+    Raises ``SceneError`` (exit 2) for a missing file, bad YAML or a bad value.
+    """
+    shown = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as error:
+        raise SceneError(f"cannot read the scene file: {error.strerror}", shown) from None
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.MarkedYAMLError as error:
+        line = error.problem_mark.line + 1 if error.problem_mark else None
+        raise SceneError(f"not valid YAML: {error.problem}", shown, line) from None
+    if data is None:
+        return Scene()
+    if not isinstance(data, dict):
+        raise SceneError("a scene file is a mapping (table:, object:)", shown, 1)
+    try:
+        return Scene.model_validate(data)
+    except ValidationError as error:
+        first = error.errors()[0]
+        location = ".".join(str(part) for part in first["loc"]) or "scene"
+        line = _line_of(root, first["loc"])
+        raise SceneError(f"{location}: {first['msg']}", shown, line) from None
+
+
+def _line_of(node: yaml.Node | None, location: tuple[int | str, ...]) -> int | None:
+    """The line of the YAML node at ``location`` (as far down as it exists), 1-based."""
+    line = node.start_mark.line + 1 if node is not None else None
+    for part in location:
+        if isinstance(node, yaml.MappingNode):
+            node = next((value for key, value in node.value if key.value == part), None)
+        elif (
+            isinstance(node, yaml.SequenceNode) and isinstance(part, int) and part < len(node.value)
+        ):
+            node = node.value[part]
+        else:
+            break
+        if node is None:
+            break
+        line = node.start_mark.line + 1
+    return line

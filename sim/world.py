@@ -1,0 +1,159 @@
+"""The physical world: floor, table and object in one PyBullet client, and what can be asked of
+the object (where it is, whether it rests on the table)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from sim.physics import TIMESTEP, connect, import_pybullet
+from sim.scene import Scene
+
+REST_SPEED = 0.02
+"""m/s below which the object counts as at rest."""
+
+TABLE_COLOUR = (0.62, 0.45, 0.28, 1.0)
+
+
+class World:
+    """A PyBullet client holding the floor, a table and the scene's object.
+
+    ``object_start`` is the object's (x, y) on the table: drawn by the caller from a seeded
+    generator, so the same seed builds the same world.
+    """
+
+    def __init__(
+        self, scene: Scene, object_start: tuple[float, float] | None, gui: bool = False
+    ) -> None:
+        self.scene = scene
+        self.gui = gui
+        self.client: Any = connect(gui)
+        self.steps = 0
+        pybullet = import_pybullet()
+        import pybullet_data
+
+        self.client.setAdditionalSearchPath(pybullet_data.getDataPath())
+        if gui:
+            self.client.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0)
+        self.floor = self.client.loadURDF("plane.urdf")
+        self.table = build_table(self.client, scene)
+        self.object: int | None = None
+        if scene.object is not None and object_start is not None:
+            self.object = build_object(self.client, scene, object_start)
+
+    @property
+    def time(self) -> float:
+        """Simulated seconds since the world was built."""
+        return self.steps * TIMESTEP
+
+    def step(self) -> None:
+        """Advance the physics by one 240 Hz step."""
+        self.client.stepSimulation()
+        self.steps += 1
+
+    def close(self) -> None:
+        """Disconnect from PyBullet; the world cannot be used afterwards."""
+        self.client.disconnect()
+
+    # What can be asked of the object.
+
+    def object_position(self) -> np.ndarray:
+        """The object's centre (x, y, z)."""
+        assert self.object is not None
+        return np.array(self.client.getBasePositionAndOrientation(self.object)[0])
+
+    def object_speed(self) -> float:
+        """The object's linear speed (m/s)."""
+        assert self.object is not None
+        return float(np.linalg.norm(self.client.getBaseVelocity(self.object)[0]))
+
+    def object_on_table(self) -> bool:
+        """Whether the object touches the table top from above, within the table's extent."""
+        assert self.object is not None
+        x, y, _ = self.object_position()
+        touching = self.client.getContactPoints(self.object, self.table, -1, -1)
+        return bool(touching) and self.scene.table.covers(x, y)
+
+    def object_at_rest_on_table(self) -> bool:
+        """Whether the object lies on the table and has (almost) stopped moving."""
+        return self.object_on_table() and self.object_speed() < REST_SPEED
+
+    def distance_from(self, origin: tuple[float, float]) -> float:
+        """Horizontal distance of the object's centre from ``origin`` (x, y)."""
+        x, y, _ = self.object_position()
+        return float(np.hypot(x - origin[0], y - origin[1]))
+
+
+def _box(
+    client: Any, half: tuple[float, float, float], colour: tuple[float, ...]
+) -> tuple[int, int]:
+    pybullet = import_pybullet()
+    return (
+        client.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half),
+        client.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=colour),
+    )
+
+
+def build_table(client: Any, scene: Scene) -> int:
+    """The table of ``scene`` (top and four legs, static) in ``client``."""
+    table = scene.table
+    half_x, half_y = table.size[0] / 2, table.size[1] / 2
+    top = _box(client, (half_x, half_y, table.thickness / 2), TABLE_COLOUR)
+    leg_height = table.height - table.thickness
+    leg = _box(client, (0.02, 0.02, leg_height / 2), TABLE_COLOUR)
+    centre = table.centre
+    corners = [(sx * (half_x - 0.03), sy * (half_y - 0.03)) for sx in (-1, 1) for sy in (-1, 1)]
+    # The legs hang from the top: frames relative to the top's centre.
+    return client.createMultiBody(
+        baseMass=0,
+        baseCollisionShapeIndex=top[0],
+        baseVisualShapeIndex=top[1],
+        basePosition=centre,
+        linkMasses=[0] * 4,
+        linkCollisionShapeIndices=[leg[0]] * 4,
+        linkVisualShapeIndices=[leg[1]] * 4,
+        linkPositions=[(x, y, -table.thickness / 2 - leg_height / 2) for x, y in corners],
+        linkOrientations=[(0, 0, 0, 1)] * 4,
+        linkInertialFramePositions=[(0, 0, 0)] * 4,
+        linkInertialFrameOrientations=[(0, 0, 0, 1)] * 4,
+        linkParentIndices=[0] * 4,
+        linkJointTypes=[import_pybullet().JOINT_FIXED] * 4,
+        linkJointAxis=[(0, 0, 1)] * 4,
+    )
+
+
+def build_object(client: Any, scene: Scene, start: tuple[float, float]) -> int:
+    """The object of ``scene``, resting on the table at ``start``, in ``client``."""
+    pybullet = import_pybullet()
+    spec = scene.object
+    assert spec is not None
+    half = spec.size / 2
+    if spec.shape == "cube":
+        shapes = _box(client, (half, half, half), spec.colour)
+    elif spec.shape == "sphere":
+        shapes = (
+            client.createCollisionShape(pybullet.GEOM_SPHERE, radius=half),
+            client.createVisualShape(pybullet.GEOM_SPHERE, radius=half, rgbaColor=spec.colour),
+        )
+    else:
+        shapes = (
+            client.createCollisionShape(pybullet.GEOM_CYLINDER, radius=half, height=spec.size),
+            client.createVisualShape(
+                pybullet.GEOM_CYLINDER, radius=half, length=spec.size, rgbaColor=spec.colour
+            ),
+        )
+    body = client.createMultiBody(
+        baseMass=spec.mass,
+        baseCollisionShapeIndex=shapes[0],
+        baseVisualShapeIndex=shapes[1],
+        basePosition=(start[0], start[1], scene.table.height + half),
+    )
+    client.changeDynamics(
+        body,
+        -1,
+        lateralFriction=spec.friction,
+        spinningFriction=0.001,
+        rollingFriction=0.0005 if spec.shape != "cube" else 0.0,
+    )
+    return body
