@@ -1,0 +1,86 @@
+"""Writing lexicon files: a dictionary from the importer, a grounded lexicon from ``kb ground``.
+
+Entries are written one a line in YAML flow style; glosses are JSON strings, which YAML reads as
+double-quoted scalars, so any text survives the round trip.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class Entry:
+    """A word to write: a description, or none for a primitive whose motor program is still to
+    be given."""
+
+    name: str
+    description: tuple[str, ...] = ()
+    gloss: str | None = None
+
+    @property
+    def is_primitive(self) -> bool:
+        return not self.description
+
+
+@dataclass(frozen=True, slots=True)
+class Section:
+    """Entries under one comment line (a curriculum level, say)."""
+
+    comment: str | None
+    entries: Sequence[Entry]
+
+
+def lexicon_text(
+    *,
+    name: str,
+    description: str,
+    header: Iterable[str] = (),
+    primitives: Iterable[Section] = (),
+    words: Iterable[Section] = (),
+) -> str:
+    """The text of a lexicon file; ``header`` lines become the opening comment.
+
+    >>> print(lexicon_text(
+    ...     name="tiny",
+    ...     description="two words",
+    ...     primitives=[Section(None, [Entry("GRASP", gloss="close the hand")])],
+    ...     words=[Section("HG1", [Entry("HOLD", ("GRASP",))])],
+    ... ))
+    name: "tiny"
+    description: "two words"
+    <BLANKLINE>
+    primitives:
+      GRASP: {motor: ~, gloss: "close the hand"}
+    <BLANKLINE>
+    words:
+      # HG1
+      HOLD: [GRASP]
+    <BLANKLINE>
+    """
+    lines = [f"# {line}".rstrip() for line in header]
+    lines += [f"name: {json.dumps(name)}", f"description: {json.dumps(description)}"]
+    for key, sections in (("primitives", primitives), ("words", words)):
+        body = [line for section in sections for line in _section_lines(section)]
+        if body:
+            lines += ["", f"{key}:", *body]
+    return "\n".join(lines) + "\n"
+
+
+def _section_lines(section: Section) -> Iterable[str]:
+    if not section.entries:
+        return
+    if section.comment:
+        yield f"  # {section.comment}"
+    for entry in section.entries:
+        yield f"  {entry.name}: {_value(entry)}"
+
+
+def _value(entry: Entry) -> str:
+    gloss = json.dumps(entry.gloss, ensure_ascii=False) if entry.gloss else None
+    if entry.is_primitive:
+        return f"{{motor: ~, gloss: {gloss}}}" if gloss else "~"
+    words = f"[{', '.join(entry.description)}]"
+    return f"{{is: {words}, gloss: {gloss}}}" if gloss else words

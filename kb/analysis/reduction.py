@@ -1,0 +1,126 @@
+"""The reduction rules of the feedback vertex set problem (Levy & Low, 1988), on a graph that
+shrinks in place.
+
+Each rule keeps at least one minimum feedback vertex set: a word of in-degree or out-degree 0 is on
+no cycle (drop it); a word that defines itself must be grounded (take it); a word with one
+definer, or that defines one word, lies on a cycle only through that neighbour, so it can be
+bypassed (its edges rerouted through the neighbour, the neighbour taken instead of it). Between
+strongly connected components no cycle runs, so those edges go too, which lets the rules fire
+again.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import numpy as np
+
+
+class ShrinkingGraph:
+    """A directed graph on integer nodes as successor and predecessor sets.
+
+    >>> graph = ShrinkingGraph(3, [(0, 1), (1, 2), (2, 0), (2, 2)])
+    >>> graph.reduce()
+    [2]
+    >>> len(graph)
+    0
+    """
+
+    def __init__(self, size: int, edges: Iterable[tuple[int, int]]) -> None:
+        self.succ: dict[int, set[int]] = {v: set() for v in range(size)}
+        self.pred: dict[int, set[int]] = {v: set() for v in range(size)}
+        for u, v in edges:
+            self.succ[u].add(v)
+            self.pred[v].add(u)
+
+    def __len__(self) -> int:
+        return len(self.succ)
+
+    def copy(self) -> ShrinkingGraph:
+        clone = ShrinkingGraph(0, ())
+        clone.succ = {v: set(s) for v, s in self.succ.items()}
+        clone.pred = {v: set(p) for v, p in self.pred.items()}
+        return clone
+
+    def edges(self) -> int:
+        return sum(map(len, self.succ.values()))
+
+    def remove(self, v: int, touched: list[int]) -> None:
+        """Delete ``v`` and its edges; its neighbours go on ``touched``."""
+        for w in self.succ.pop(v):
+            if w != v:
+                self.pred[w].discard(v)
+                touched.append(w)
+        for u in self.pred.pop(v):
+            if u != v:
+                self.succ[u].discard(v)
+                touched.append(u)
+
+    def reduce(
+        self, touched: Iterable[int] | None = None, changed: set[int] | None = None
+    ) -> list[int]:
+        """Apply the rules until none applies (to ``touched`` nodes and whatever they change,
+        or to every node); return the nodes the self-loop rule took, in the order taken.
+
+        ``changed`` collects every node whose edges the rules changed.
+        """
+        taken: list[int] = []
+        queue = list(self.succ if touched is None else touched)
+        while queue:
+            v = queue.pop()
+            if changed is not None:
+                changed.add(v)
+            succ = self.succ.get(v)
+            if succ is None:
+                continue
+            pred = self.pred[v]
+            if v in succ:
+                taken.append(v)
+                self.remove(v, queue)
+            elif not succ or not pred:
+                self.remove(v, queue)
+            elif len(pred) == 1 or len(succ) == 1:
+                self._bypass(v, queue)
+        return taken
+
+    def _bypass(self, v: int, queue: list[int]) -> None:
+        """Reroute every path through ``v`` (one definer or one defined word) and delete it."""
+        pred, succ = list(self.pred[v]), list(self.succ[v])
+        self.remove(v, queue)
+        for u in pred:
+            for w in succ:
+                self.succ[u].add(w)
+                self.pred[w].add(u)
+        queue.extend(pred)
+        queue.extend(succ)
+
+    def split_components(self) -> bool:
+        """Delete the edges between strongly connected components; True if any went."""
+        labels = self.component_labels()
+        cut = [(u, w) for u, succ in self.succ.items() for w in succ if labels[u] != labels[w]]
+        for u, w in cut:
+            self.succ[u].discard(w)
+            self.pred[w].discard(u)
+        return bool(cut)
+
+    def component_labels(self) -> dict[int, int]:
+        """The strongly connected component of each node (scipy's linear-time search)."""
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import connected_components
+
+        nodes = list(self.succ)
+        index = {v: i for i, v in enumerate(nodes)}
+        rows = np.fromiter((index[u] for u in nodes for _ in self.succ[u]), dtype=np.int64)
+        cols = np.fromiter((index[w] for u in nodes for w in self.succ[u]), dtype=np.int64)
+        matrix = csr_matrix(
+            (np.ones(len(rows), dtype=np.int8), (rows, cols)), shape=(len(nodes), len(nodes))
+        )
+        _, labels = connected_components(matrix, directed=True, connection="strong")
+        return dict(zip(nodes, labels.tolist(), strict=True))
+
+    def reduce_fully(self) -> list[int]:
+        """The rules and the component split in turn, until neither changes anything."""
+        taken = self.reduce()
+        while self.succ and self.split_components():
+            taken += self.reduce()
+        return taken
