@@ -120,13 +120,9 @@ class Embodiment(ABC):
         """Links whose contact with the object counts as the hand touching it."""
 
     @abstractmethod
-    def palm_down(self, yaw: float) -> np.ndarray:
-        """The hand's quaternion held from above, turned by ``yaw`` (rad) about the vertical."""
-
-    @abstractmethod
-    def yaws(self, use: str, direction: float) -> list[float]:
-        """Hand yaws to try, best first, for ``use`` ("grasp", "push" or "pull") when the
-        hand works along horizontal ``direction`` (rad, 0 is +x)."""
+    def hand_orientations(self, use: str, direction: float) -> list[np.ndarray]:
+        """Hand quaternions to try, best first, for ``use`` ("grasp", "push" or "pull") when
+        the hand works along horizontal ``direction`` (rad, 0 is +x)."""
 
     @abstractmethod
     def away_pose(self) -> Pose:
@@ -172,6 +168,10 @@ class Embodiment(ABC):
         return home
 
     # Shared machinery.
+
+    def close(self) -> None:
+        """Release the kinematic twin's PyBullet client."""
+        self.kinematics.close()
 
     def apply(self) -> None:
         """Send the joint targets to the motors (position control, bounded force)."""

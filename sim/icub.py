@@ -36,9 +36,9 @@ GRIP_FORCE = 40.0
 
 _HOME = {
     "r_hip_pitch": 1.45, "l_hip_pitch": 1.45, "r_knee": -1.45, "l_knee": -1.45,
-    "torso_pitch": 0.1,
-    "r_shoulder_pitch": -0.55, "r_shoulder_roll": 0.35, "r_shoulder_yaw": 0.2, "r_elbow": 1.2,
-    "r_wrist_prosup": 0.3, "r_wrist_pitch": -0.2,
+    "torso_pitch": -0.1,
+    "r_shoulder_pitch": -0.4, "r_shoulder_roll": 1.0, "r_shoulder_yaw": 0.3, "r_elbow": 1.5,
+    "r_wrist_prosup": 0.3, "r_wrist_pitch": 0.2, "r_wrist_yaw": -0.2,
     "l_shoulder_pitch": 0.1, "l_shoulder_roll": 0.35, "l_shoulder_yaw": 0.0, "l_elbow": 0.5,
 }  # fmt: skip
 
@@ -114,9 +114,12 @@ class ICub(Embodiment):
     def _face(self) -> Face:
         head = int(self.movable[self.index["neck_yaw"]])
         state = self.client.getLinkState(self.body, head, computeForwardKinematics=True)
-        # The face frame: in front of the head at mouth height, looking along +x (the world's
-        # forward) at the home posture; kept in the head's frame so it follows the head.
-        face_world = ((0.134, 0.0, PELVIS_HEIGHT + 0.315), (0.0, 0.0, 0.0, 1.0))
+        low, high = self.client.getAABB(self.body, head)
+        # The face frame: on the front of the head (found by a ray) at mouth height, looking
+        # along +x at the home posture; kept in the head's frame so that it follows the head.
+        mouth = low[2] + 0.3 * (high[2] - low[2])
+        hit = self.client.rayTest((high[0] + 0.1, 0.0, mouth), (low[0], 0.0, mouth))[0]
+        face_world = ((hit[3][0] + 0.003, 0.0, mouth), (0.0, 0.0, 0.0, 1.0))
         inverse = self.client.invertTransform(state[4], state[5])
         offset = self.client.multiplyTransforms(inverse[0], inverse[1], *face_world)
         return Face(self.client, self.body, head, offset)
@@ -133,16 +136,24 @@ class ICub(Embodiment):
     def hand_links(self) -> tuple[int, ...]:
         return tuple(int(self.movable[self.index[name]]) for name in ("r_wrist_yaw",))
 
-    def palm_down(self, yaw: float) -> np.ndarray:
-        # The palm frame's z leaves the palm: Euler (pi, 0, yaw) turns the palm down with the
-        # fingers pointing along yaw.
-        return np.array(self.client.getQuaternionFromEuler((np.pi, 0.0, yaw)))
+    def palm_down(self, yaw: float, tilt: float = 0.0) -> np.ndarray:
+        """The palm turned down, fingers along ``yaw`` and tipped down by ``tilt`` (rad)."""
+        # The palm frame's z leaves the palm, its x runs along the fingers.
+        down = self.client.getQuaternionFromEuler((np.pi, 0.0, yaw))
+        tip = self.client.getQuaternionFromEuler((0.0, -tilt, 0.0))
+        return np.array(self.client.multiplyTransforms((0, 0, 0), down, (0, 0, 0), tip)[1])
 
-    def yaws(self, use: str, direction: float) -> list[float]:
+    def hand_orientations(self, use: str, direction: float) -> list[np.ndarray]:
         # The right arm reaches near the body with the fingers pointing left of the work
-        # direction, and far with the fingers along it: try from one to the other.
-        turns = (4, 3, 2, 1, 0, 5) if use != "pull" else (0, 1, 2, 3, 4, -1)
-        return [direction + turn * np.pi / 8 for turn in turns]
+        # direction, and far with the fingers along it. Pulling, the forearm must pass over
+        # the object: the fingers tip down to raise the wrist.
+        if use == "pull":
+            turns, tilts = (0, 1, 2, 3, 4), (0.0, 0.35, 0.7)
+        else:
+            turns, tilts = (4, 3, 2, 1, 0, 5), (0.0,)
+        return [
+            self.palm_down(direction + turn * np.pi / 8, tilt) for tilt in tilts for turn in turns
+        ]
 
     def away_pose(self) -> Pose:
         return np.array([0.34, -0.20, PELVIS_HEIGHT + 0.08]), self.palm_down(-0.4)

@@ -24,7 +24,11 @@ SETTLE_TIME = 1.5
 """Seconds a joint move may take beyond its planned duration to come within tolerance."""
 
 STILL_SPEED = 0.05
-"""rad/s (or m/s for fingers) below which a joint counts as still."""
+"""rad/s (or m/s for fingers) below which a joint counts as still (STOP's threshold)."""
+
+SETTLED_SPEED = 0.02
+"""rad/s below which a move's joints count as settled: stricter than ``STILL_SPEED``, so
+that a hold right after a move finds the arm still."""
 
 
 @dataclass(frozen=True)
@@ -128,7 +132,7 @@ class JointMove(Motion):
         body.targets[self.joints] = self.reference(elapsed)
         if elapsed < self.duration:
             return None
-        still = np.abs(body.joint_velocities()[self.joints]).max() < STILL_SPEED
+        still = np.abs(body.joint_velocities()[self.joints]).max() < SETTLED_SPEED
         if still and self.tool_error(body) <= self.tolerance:
             return MotionResult(True)
         return None

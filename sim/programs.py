@@ -34,11 +34,11 @@ Program = Generator[Motion, MotionResult, Outcome]
 
 DISPLACEMENT = 0.05
 """m: PUSH must leave the object at least this much further from the robot, PULL nearer."""
-TRAVEL = 0.08
+TRAVEL = 0.09
 """m the hand travels beyond first contact when pushing or pulling."""
 GAP = 0.02
 """m between the hand and the object before a push or pull starts."""
-CLEARANCE = 0.04
+CLEARANCE = 0.025
 """m the hand keeps above the object's top when passing over it."""
 LIFT = 0.05
 """m GRASP lifts the object; it must rise with the hand by 80 % of that."""
@@ -91,10 +91,9 @@ def _raise(body: Embodiment, then: np.ndarray | None = None) -> Step:
 def _try_orientations(
     body: Embodiment, use: str, direction: float, steps: Callable[[np.ndarray], list[Step]]
 ) -> list[JointMove]:
-    """The moves of the first hand yaw for which every step is reachable."""
+    """The moves of the first hand orientation for which every step is reachable."""
     failure = Unreachable(f"no hand orientation reaches for {use}")
-    for yaw in body.yaws(use, direction):
-        orientation = body.palm_down(yaw)
+    for orientation in body.hand_orientations(use, direction):
         try:
             return body.plan(steps(orientation))
         except Unreachable as error:
@@ -122,7 +121,7 @@ def _displace(body: Embodiment, sign: float, name: str) -> Program:
         return _no_object(name)
     before = world.distance_from(body.origin)
     try:
-        moves = _slide_held(body, sign) if body.holding() else _sweep(body, sign, name)
+        moves = (_slide_held if body.holding() else _sweep)(body, sign, name)
     except Unreachable as error:
         return Outcome(False, f"{name}: {error}")
     failure = yield from _perform(moves)
@@ -177,19 +176,27 @@ def _sweep(body: Embodiment, sign: float, name: str) -> list[JointMove]:
     return _try_orientations(body, name, direction, steps)
 
 
-def _slide_held(body: Embodiment, sign: float) -> list[JointMove]:
-    """With the object in hand: set it down on the table and slide it along."""
+def _slide_held(body: Embodiment, sign: float, name: str) -> list[JointMove]:
+    """With the object in hand: set it down on the table and slide it along, turning the
+    hand on the way if it cannot reach as it is."""
     world = body.world
-    radial, _ = _radial(body)
+    radial, direction = _radial(body)
     position, orientation = body.kinematics.tool_pose(body.targets)
     drop = world.object_position()[2] - _object_half(body) - world.scene.table.height
     down = position - UP * drop
-    return body.plan(
-        [
-            Step("set the object on the table", (down, orientation), until=world.object_on_table),
-            Step("slide the object", (down + sign * radial * TRAVEL, orientation)),
-        ]
-    )
+    failure = Unreachable(f"no hand orientation slides the object for {name}")
+    for turn in [orientation, *body.hand_orientations(name, direction)]:
+        try:
+            return body.plan(
+                [
+                    Step("set the object on the table", (down, orientation),
+                         until=world.object_on_table),
+                    Step("slide the object", (down + sign * radial * TRAVEL, turn)),
+                ]
+            )  # fmt: skip
+        except Unreachable as error:
+            failure = error
+    raise failure
 
 
 def grasp(body: Embodiment) -> Program:

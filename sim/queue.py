@@ -84,7 +84,7 @@ class ActionQueue:
                     self.world.time,
                     outcome.achieved,
                     outcome.reason,
-                    measured=dict(outcome.measured),
+                    measured={key: float(value) for key, value in outcome.measured.items()},
                 )
             )
             if stop_on_failure and not outcome.achieved:

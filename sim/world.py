@@ -13,6 +13,9 @@ from sim.scene import Scene
 REST_SPEED = 0.02
 """m/s below which the object counts as at rest."""
 
+ON_TABLE_GAP = 0.005
+"""m: an object whose lowest point is this close above the table top lies on it."""
+
 TABLE_COLOUR = (0.62, 0.45, 0.28, 1.0)
 
 
@@ -69,11 +72,13 @@ class World:
         return float(np.linalg.norm(self.client.getBaseVelocity(self.object)[0]))
 
     def object_on_table(self) -> bool:
-        """Whether the object touches the table top from above, within the table's extent."""
+        """Whether the object lies on the table top: above it, its lowest point within
+        ``ON_TABLE_GAP`` of the top (a held object set down counts, as it should)."""
         assert self.object is not None
         x, y, _ = self.object_position()
-        touching = self.client.getContactPoints(self.object, self.table, -1, -1)
-        return bool(touching) and self.scene.table.covers(x, y)
+        bottom = self.client.getAABB(self.object)[0][2]
+        gap = bottom - self.scene.table.height
+        return self.scene.table.covers(x, y) and gap < ON_TABLE_GAP
 
     def object_at_rest_on_table(self) -> bool:
         """Whether the object lies on the table and has (almost) stopped moving."""
