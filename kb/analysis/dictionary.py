@@ -48,13 +48,18 @@ class DictionaryAnalysis:
     satellites: tuple[str, ...]
     satellite_components: int
     """Strongly connected components among the satellites (single words included)."""
-    largest_component: int
-    """Words in the kernel's largest strongly connected component."""
+    component_sizes: tuple[int, ...]
+    """Sizes of the kernel's strongly connected components, largest first."""
     grounding_set: GroundingSet
     """The undefined words and a feedback vertex set of the kernel, with its lower bound."""
     curriculum: tuple[Level, ...]
     seconds: dict[str, float]
     """Time each step took: kernel, core, grounding_set, curriculum."""
+
+    @property
+    def largest_component(self) -> int:
+        """Words in the kernel's largest strongly connected component."""
+        return self.component_sizes[0] if self.component_sizes else 0
 
 
 def analyze_dictionary(
@@ -120,7 +125,7 @@ def analyze_dictionary(
         core_components=core_components,
         satellites=tuple(sorted(satellites, key=ordered)),
         satellite_components=satellite_components,
-        largest_component=max((len(c) for c in components), default=0),
+        component_sizes=tuple(sorted((len(c) for c in components), reverse=True)),
         grounding_set=grounding_set,
         curriculum=curriculum,
         seconds=seconds,

@@ -9,6 +9,11 @@ from __future__ import annotations
 import json
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from kb.analysis.dictionary import DictionaryAnalysis
+    from kb.model import Lexicon
 
 
 @dataclass(frozen=True, slots=True)
@@ -84,3 +89,34 @@ def _value(entry: Entry) -> str:
         return f"{{motor: ~, gloss: {gloss}}}" if gloss else "~"
     words = f"[{', '.join(entry.description)}]"
     return f"{{is: {words}, gloss: {gloss}}}" if gloss else words
+
+
+def grounded_lexicon_text(lexicon: Lexicon, analysis: DictionaryAnalysis) -> str:
+    """A dictionary rewritten as a lexicon ``kb validate --no-motors`` accepts: the grounding
+    set as primitives with no motor program yet, every other word with its definition, level
+    by level of the curriculum the grounding set induces."""
+    words = {word.name: word for word in lexicon.words}
+    grounding = analysis.grounding_set
+    primitives = [Entry(name, gloss=words[name].gloss) for name in grounding.words]
+    levels = [
+        Section(
+            f"{level.name}: {len(level.words)} word{'s' * (len(level.words) != 1)}",
+            [Entry(n, words[n].description, words[n].gloss) for n in level.words],
+        )
+        for level in analysis.curriculum[1:]
+    ]
+    quality = "a minimum" if grounding.optimal else f"lower bound {grounding.lower_bound}"
+    return lexicon_text(
+        name=f"{lexicon.name}-grounded",
+        description=f"{lexicon.name} with a grounding set of {grounding.size} words as primitives",
+        header=[
+            f"{lexicon.name} grounded by `kb ground`: the {grounding.size} primitives are a "
+            f"grounding set ({quality}),",
+            "each still to be given the motor program that grounds it "
+            "(`kb validate --no-motors` accepts them meanwhile);",
+            f"the other words follow in the {len(analysis.curriculum) - 1} levels "
+            "of the curriculum it induces.",
+        ],
+        primitives=[Section("the grounding set", primitives)],
+        words=levels,
+    )

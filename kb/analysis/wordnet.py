@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from kb.analysis.lexicon_writer import Entry
+from kb.analysis.lexicon_writer import Entry, Section, lexicon_text
 from kb.analysis.morphy import PARTS_OF_SPEECH, Morphy
 from kb.analysis.stop_words import STOP_WORDS
 from kb.errors import UsageError
@@ -330,3 +330,28 @@ class _GlossReader:
     def _unknown(self, token: str) -> None:
         self.counts.unknown_tokens += 1
         self.unknown[token] += 1
+
+
+def wordnet_lexicon_text(imported: WordNetImport, directory: Path) -> str:
+    """The dictionary lexicon file: words with no content word in their glosses as primitives
+    with no motor program, every other word with its definition; the counts in the header."""
+    counts = imported.counts
+    header = [
+        f"WordNet 3.0 as a dictionary, written by `kb import wordnet` from {directory}.",
+        f"Senses: {imported.senses}; each word is defined by the content words of its glosses",
+        "(rules: kb/analysis/wordnet.py and docs/analysis.md). Counts:",
+        *(f"  {key}: {value}" for key, value in counts.as_json().items() if isinstance(value, int)),
+        f"Lemmas dropped for their name, first {len(counts.unnamed_examples)}: "
+        + ", ".join(counts.unnamed_examples),
+        "Load it with kb.load_dictionary; analyse it with `kb analyze --dictionary`.",
+    ]
+    primitives = [entry for entry in imported.entries if entry.is_primitive]
+    defined = [entry for entry in imported.entries if not entry.is_primitive]
+    return lexicon_text(
+        name="wordnet-3.0",
+        description=f"WordNet 3.0, {counts.words} lemmas defined by their glosses "
+        f"({imported.senses} senses)",
+        header=header,
+        primitives=[Section("no content word in any gloss: grounded directly", primitives)],
+        words=[Section(None, defined)],
+    )

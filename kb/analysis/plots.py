@@ -1,0 +1,106 @@
+"""Figures of an analysis, drawn headless (matplotlib's ``Figure``, no display, no pyplot state)."""
+
+from __future__ import annotations
+
+from collections import Counter
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+    from kb.analysis.depth import LexiconAnalysis
+    from kb.analysis.dictionary import DictionaryAnalysis
+
+
+def _figure() -> Figure:
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=(7, 4), layout="constrained")
+
+
+def _save(figure: Figure, directory: Path, name: str) -> Path:
+    directory.mkdir(parents=True, exist_ok=True)
+    path = directory / f"{name}.png"
+    figure.savefig(path, dpi=120)
+    return path
+
+
+def plot_lexicon(analysis: LexiconAnalysis, directory: Path) -> list[Path]:
+    """``levels.png`` (words and mean fan-in per level), ``expansion.png`` (expansion size of
+    every word by level) and ``reach.png`` (share of defined words each primitive grounds)."""
+    names = [level.name for level in analysis.levels]
+    paths = []
+
+    figure = _figure()
+    axes = figure.subplots()
+    axes.bar(names, [level.words for level in analysis.levels], color="tab:blue")
+    axes.set(xlabel="level", ylabel="words", title=f"{analysis.name}: words per level")
+    fan_in = axes.twinx()
+    fan_in.plot(names, [level.mean_fan_in for level in analysis.levels], "o-", color="tab:orange")
+    fan_in.set_ylabel("mean fan-in (words per description)", color="tab:orange")
+    paths.append(_save(figure, directory, "levels"))
+
+    figure = _figure()
+    axes = figure.subplots()
+    by_level = [
+        [w.expansion_size for w in analysis.words if w.level == level.index]
+        for level in analysis.levels
+    ]
+    axes.boxplot(by_level, tick_labels=names)
+    axes.set_yscale("log")
+    axes.set(xlabel="level", ylabel="primitives in the flat expansion", title="expansion size")
+    paths.append(_save(figure, directory, "expansion"))
+
+    figure = _figure()
+    axes = figure.subplots()
+    axes.bar([r.primitive for r in analysis.reach], [100 * r.share for r in analysis.reach])
+    axes.set(ylabel="% of defined words reaching it", title="what each primitive carries")
+    axes.tick_params(axis="x", labelrotation=90)
+    paths.append(_save(figure, directory, "reach"))
+    return paths
+
+
+def plot_dictionary(analysis: DictionaryAnalysis, directory: Path) -> list[Path]:
+    """``structure.png`` (dictionary, kernel, core, satellites, grounding set and its lower
+    bound), ``components.png`` (sizes of the kernel's strongly connected components) and
+    ``curriculum.png`` (words per level of the induced curriculum)."""
+    paths = []
+    grounding = analysis.grounding_set
+    parts = {
+        "dictionary": len(analysis.words),
+        "kernel": len(analysis.kernel),
+        "core": len(analysis.core),
+        "satellites": len(analysis.satellites),
+        "grounding set": grounding.size,
+        "lower bound": grounding.lower_bound,
+    }
+    figure = _figure()
+    axes = figure.subplots()
+    bars = axes.bar(list(parts), list(parts.values()), color="tab:blue")
+    axes.bar_label(bars, labels=[f"{n:,}" for n in parts.values()])
+    axes.set_yscale("log")
+    axes.set(ylabel="words", title=f"{analysis.name}: latent structure")
+    paths.append(_save(figure, directory, "structure"))
+
+    figure = _figure()
+    axes = figure.subplots()
+    sizes = Counter(analysis.component_sizes)
+    axes.loglog(list(sizes), list(sizes.values()), "o")
+    axes.set(
+        xlabel="words in the component",
+        ylabel="components",
+        title="strongly connected components of the kernel",
+    )
+    paths.append(_save(figure, directory, "components"))
+
+    figure = _figure()
+    axes = figure.subplots()
+    axes.bar(
+        [level.name for level in analysis.curriculum], [len(lv.words) for lv in analysis.curriculum]
+    )
+    axes.set_yscale("log")
+    axes.set(xlabel="level", ylabel="words", title="curriculum induced by the grounding set")
+    axes.tick_params(axis="x", labelrotation=90)
+    paths.append(_save(figure, directory, "curriculum"))
+    return paths

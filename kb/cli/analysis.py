@@ -1,0 +1,462 @@
+"""``kb analyze``, ``kb ground`` and ``kb import``: grounding depth, and what a dictionary must
+ground directly."""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import TypeVar
+
+import click
+
+from kb.analysis.depth import LexiconAnalysis, analyze_lexicon
+from kb.analysis.dictionary import DictionaryAnalysis, analyze_dictionary
+from kb.analysis.grounding_set import DEFAULT_TIME_LIMIT
+from kb.analysis.lexicon_writer import grounded_lexicon_text
+from kb.cli.common import echo_json, format_option, paths_argument
+from kb.errors import UsageError
+from kb.knowledge import level_name
+from kb.load import load, load_dictionary
+
+T = TypeVar("T")
+
+time_limit_option = click.option(
+    "--time-limit",
+    type=click.FloatRange(min=0),
+    default=DEFAULT_TIME_LIMIT,
+    show_default=True,
+    help="Seconds the exact grounding-set solver may take; 0 runs only the heuristic.",
+)
+quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
+
+
+class _Progress:
+    """Step names and times on stderr, when it is a terminal and not ``--quiet``."""
+
+    def __init__(self, quiet: bool) -> None:
+        self.shown = not quiet and sys.stderr.isatty()
+        self.seconds: dict[str, float] = {}
+
+    @contextmanager
+    def step(self, name: str) -> Iterator[None]:
+        if self.shown:
+            click.echo(f"{name}…", err=True, nl=False)
+        start = time.monotonic()
+        yield
+        self.seconds[name] = time.monotonic() - start
+        if self.shown:
+            click.echo(f" {self.seconds[name]:.1f} s", err=True)
+
+    def run(self, name: str, work: Callable[[], T]) -> T:
+        with self.step(name):
+            return work()
+
+
+# -- kb analyze --------------------------------------------------------------------------------
+
+
+@click.command()
+@paths_argument
+@click.option(
+    "--dictionary",
+    is_flag=True,
+    help="A dictionary (cycles allowed, no primitives needed): kernel, core, satellites, "
+    "grounding set and the curriculum it induces.",
+)
+@format_option("text", "json")
+@click.option(
+    "--plots",
+    "plots_dir",
+    type=click.Path(file_okay=False, path_type=Path),
+    help="Also draw the figures as PNG files in this directory.",
+)
+@time_limit_option
+@quiet_option
+def analyze(
+    paths: tuple[Path, ...],
+    dictionary: bool,
+    output_format: str,
+    plots_dir: Path | None,
+    time_limit: float,
+    quiet: bool,
+) -> None:
+    """How deep each word's grounding goes (a lexicon), or what a dictionary must ground.
+
+    A lexicon: per word its level, primitives (set and multiset), expansion and tree size and
+    dependents; per level the words, expansion sizes and fan-in; the share of words each
+    primitive carries; and warnings for words the network cannot tell apart. Motor programs
+    are not checked.
+
+    With --dictionary (PATH required): the kernel, core and satellites of the definition
+    graph, a grounding set with its lower bound, and the curriculum it induces.
+    """
+    progress = _Progress(quiet)
+    if dictionary:
+        if not paths:
+            raise UsageError("kb analyze --dictionary needs the PATH of a dictionary lexicon")
+        result = _analyze_dictionary(paths, time_limit, progress)
+        data = dictionary_json(result, time_limit)
+        data["seconds"] = {**progress.seconds, **result.seconds}
+        if output_format == "json":
+            echo_json(data)
+        else:
+            click.echo(dictionary_text(result))
+        if plots_dir is not None:
+            from kb.analysis.plots import plot_dictionary
+
+            _report_plots(progress.run("plots", lambda: plot_dictionary(result, plots_dir)), quiet)
+        return
+    base = progress.run("loading", lambda: load(paths or None, require_motors=False))
+    depth = progress.run("analysis", lambda: analyze_lexicon(base))
+    if output_format == "json":
+        echo_json(lexicon_json(depth))
+    else:
+        click.echo(lexicon_text(depth))
+    for warning in indistinguishable_warnings(depth):
+        click.echo(f"warning: {warning}", err=True)
+    if plots_dir is not None:
+        from kb.analysis.plots import plot_lexicon
+
+        _report_plots(progress.run("plots", lambda: plot_lexicon(depth, plots_dir)), quiet)
+
+
+def _analyze_dictionary(
+    paths: tuple[Path, ...], time_limit: float, progress: _Progress
+) -> DictionaryAnalysis:
+    lexicon, graph = progress.run("loading", lambda: load_dictionary(paths))
+    return progress.run(
+        "analysis",
+        lambda: analyze_dictionary(graph, name=lexicon.name, time_limit=time_limit),
+    )
+
+
+def _report_plots(paths: list[Path], quiet: bool) -> None:
+    if not quiet:
+        for path in paths:
+            click.echo(f"wrote {path}", err=True)
+
+
+# -- output of a lexicon -----------------------------------------------------------------------
+
+
+def indistinguishable_warnings(analysis: LexiconAnalysis) -> list[str]:
+    """One line per group of words whose targets are the same set of primitives."""
+    primitives = {w.word: w.primitives for w in analysis.words}
+    return [
+        f"{', '.join(group)} are grounded in the same primitives "
+        f"({', '.join(sorted(primitives[group[0]]))}): the network cannot tell them apart"
+        for group in analysis.indistinguishable
+    ]
+
+
+def lexicon_json(analysis: LexiconAnalysis) -> dict[str, object]:
+    return {
+        "name": analysis.name,
+        "content_hash": analysis.content_hash,
+        "words": len(analysis.words),
+        "per_word": [
+            {
+                "word": w.word,
+                "level": w.level,
+                "level_name": level_name(w.level),
+                "primitives": list(w.primitives),
+                "multiset": dict(w.multiset),
+                "expansion_size": w.expansion_size,
+                "tree_size": w.tree_size,
+                "fan_in": w.fan_in,
+                "dependents": w.dependents,
+                "transitive_dependents": w.transitive_dependents,
+            }
+            for w in analysis.words
+        ],
+        "levels": [
+            {
+                "name": level.name,
+                "index": level.index,
+                "words": level.words,
+                "mean_expansion": level.mean_expansion,
+                "max_expansion": level.max_expansion,
+                "mean_tree_size": level.mean_tree_size,
+                "mean_fan_in": level.mean_fan_in,
+            }
+            for level in analysis.levels
+        ],
+        "reach": [
+            {"primitive": r.primitive, "words": r.words, "share": r.share} for r in analysis.reach
+        ],
+        "indistinguishable": [list(group) for group in analysis.indistinguishable],
+        "warnings": indistinguishable_warnings(analysis),
+    }
+
+
+def lexicon_text(analysis: LexiconAnalysis) -> str:
+    def multiset(counts: dict[str, int]) -> str:
+        return " ".join(f"{p}x{n}" if n > 1 else p for p, n in counts.items())
+
+    rows = [
+        (
+            w.word,
+            level_name(w.level),
+            multiset(dict(w.multiset)),
+            str(w.expansion_size),
+            str(w.tree_size),
+            str(w.fan_in),
+            str(w.dependents),
+            str(w.transitive_dependents),
+        )
+        for w in analysis.words
+    ]
+    head = ("word", "level", "grounded in", "size", "tree", "fan-in", "deps", "all deps")
+    lines = [f"{analysis.name}: {len(analysis.words)} words, {len(analysis.levels)} levels", ""]
+    lines += _table(head, rows, numeric_from=3)
+    lines.append("")
+    lines += _table(
+        ("level", "words", "mean size", "max size", "mean tree", "mean fan-in"),
+        [
+            (
+                level.name,
+                str(level.words),
+                f"{level.mean_expansion:.2f}",
+                str(level.max_expansion),
+                f"{level.mean_tree_size:.2f}",
+                f"{level.mean_fan_in:.2f}",
+            )
+            for level in analysis.levels
+        ],
+        numeric_from=1,
+    )
+    lines.append("")
+    lines += _table(
+        ("primitive", "words reaching it", "share"),
+        [(r.primitive, str(r.words), f"{100 * r.share:.0f}%") for r in analysis.reach],
+        numeric_from=1,
+    )
+    return "\n".join(lines)
+
+
+def _table(head: tuple[str, ...], rows: list[tuple[str, ...]], numeric_from: int) -> list[str]:
+    """Columns padded to their widest cell; numbers right-aligned."""
+    widths = [max(len(row[i]) for row in (head, *rows)) for i in range(len(head))]
+
+    def line(row: tuple[str, ...]) -> str:
+        cells = [
+            cell.rjust(width) if i >= numeric_from else cell.ljust(width)
+            for i, (cell, width) in enumerate(zip(row, widths, strict=True))
+        ]
+        return "  ".join(cells).rstrip()
+
+    return [line(head), *(line(row) for row in rows)]
+
+
+# -- output of a dictionary --------------------------------------------------------------------
+
+
+def dictionary_json(analysis: DictionaryAnalysis, time_limit: float) -> dict[str, object]:
+    total = len(analysis.words)
+
+    def part(words: tuple[str, ...], **extra: object) -> dict[str, object]:
+        return {
+            "size": len(words),
+            "share": len(words) / total if total else 0.0,
+            **extra,
+            "words": list(words),
+        }
+
+    grounding = analysis.grounding_set
+    return {
+        "name": analysis.name,
+        "words": total,
+        "definitions": analysis.definitions,
+        "undefined": part(analysis.undefined),
+        "kernel": part(analysis.kernel),
+        "core": part(
+            analysis.core,
+            components=analysis.core_components,
+            definition="union of the kernel's strongly connected components that no other "
+            "component feeds into, words without a definition and those they alone define "
+            "set aside",
+        ),
+        "satellites": part(analysis.satellites, components=analysis.satellite_components),
+        "largest_component": analysis.largest_component,
+        "components": len(analysis.component_sizes),
+        "grounding_set": part(
+            grounding.words,
+            lower_bound=grounding.lower_bound,
+            optimal=grounding.optimal,
+            method=grounding.method,
+            undefined=len(analysis.undefined),
+            feedback=grounding.size - len(analysis.undefined),
+            reduced_words=grounding.reduced_words,
+            reduced_edges=grounding.reduced_edges,
+            taken_by_rules=grounding.taken_by_rules,
+            rounds=grounding.rounds,
+            cycles=grounding.cycles,
+            time_limit=time_limit,
+            seconds=grounding.seconds,
+        ),
+        "lower_bound": grounding.lower_bound,
+        "curriculum": [
+            {
+                "name": level.name,
+                "index": level.index,
+                "size": len(level.words),
+                "words": list(level.words),
+            }
+            for level in analysis.curriculum
+        ],
+    }
+
+
+def dictionary_text(analysis: DictionaryAnalysis) -> str:
+    total = len(analysis.words)
+    grounding = analysis.grounding_set
+
+    def row(label: str, size: int, note: str = "") -> str:
+        share = f"{100 * size / total:5.1f}%" if total else ""
+        return f"  {label:<14}{size:>9,}  {share}  {note}".rstrip()
+
+    if grounding.optimal:
+        quality = f"minimum ({grounding.method})"
+    else:
+        gap = grounding.size - grounding.lower_bound
+        quality = f"lower bound {grounding.lower_bound:,}: at most {gap:,} above the minimum"
+    levels = analysis.curriculum
+    shown = " ".join(f"{level.name}:{len(level.words):,}" for level in levels[:8])
+    more = f" … {len(levels)} levels" if len(levels) > 8 else ""
+    lines = [
+        f"{analysis.name}: {total:,} words, {analysis.definitions:,} definition words",
+        row("undefined", len(analysis.undefined), "no definition: grounded directly"),
+        row("kernel", len(analysis.kernel)),
+        row("core", len(analysis.core), _components(analysis.core_components)),
+        row("satellites", len(analysis.satellites), _components(analysis.satellite_components)),
+        row("grounding set", grounding.size, quality),
+        f"  largest strongly connected component of the kernel: {analysis.largest_component:,}",
+        f"  curriculum: {shown}{more}",
+    ]
+    if grounding.size <= 40:
+        lines.append(f"  grounding set: {' '.join(grounding.words)}")
+    return "\n".join(lines)
+
+
+def _components(count: int) -> str:
+    return f"{count:,} component{'s' * (count != 1)}"
+
+
+# -- kb ground ---------------------------------------------------------------------------------
+
+
+@click.command()
+@click.option(
+    "--dictionary",
+    "paths",
+    multiple=True,
+    required=True,
+    type=click.Path(path_type=Path),
+    help="The dictionary lexicon (a file or a directory; repeat for several).",
+)
+@click.option(
+    "--out",
+    "out",
+    required=True,
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="The lexicon file to write.",
+)
+@time_limit_option
+@format_option("text", "json")
+@quiet_option
+def ground(
+    paths: tuple[Path, ...], out: Path, time_limit: float, output_format: str, quiet: bool
+) -> None:
+    """Write a dictionary as a lexicon: its grounding set as primitives, the rest by level.
+
+    The primitives' motor programs are left empty (WORD: ~) for you to fill in; until then
+    `kb validate --no-motors OUT` accepts the lexicon.
+    """
+    progress = _Progress(quiet)
+    lexicon, graph = progress.run("loading", lambda: load_dictionary(paths))
+    result = progress.run(
+        "analysis", lambda: analyze_dictionary(graph, name=lexicon.name, time_limit=time_limit)
+    )
+    text = progress.run("writing", lambda: grounded_lexicon_text(lexicon, result))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text, encoding="utf-8")
+    grounding = result.grounding_set
+    if output_format == "json":
+        echo_json(
+            {
+                "out": str(out),
+                "primitives": grounding.size,
+                "lower_bound": grounding.lower_bound,
+                "optimal": grounding.optimal,
+                "words": len(result.words),
+                "levels": len(result.curriculum),
+            }
+        )
+        return
+    bound = "minimum" if grounding.optimal else f"lower bound {grounding.lower_bound:,}"
+    click.echo(
+        f"wrote {out}: {grounding.size:,} primitives (the grounding set, {bound}) and "
+        f"{len(result.words) - grounding.size:,} words in {len(result.curriculum) - 1} levels"
+    )
+
+
+# -- kb import ---------------------------------------------------------------------------------
+
+
+@click.command("import")
+@click.argument("source", type=click.Choice(["wordnet"]))
+@click.option(
+    "--out",
+    "out",
+    required=True,
+    type=click.Path(file_okay=False, path_type=Path),
+    help="Directory to write the dictionary lexicon into (as wordnet.yaml).",
+)
+@click.option(
+    "--wordnet-dir",
+    type=click.Path(file_okay=False, path_type=Path),
+    default=Path("/usr/share/wordnet"),
+    show_default=True,
+    help="The WordNet 3.0 database files (Debian: apt-get install wordnet-base).",
+)
+@click.option(
+    "--senses",
+    type=click.Choice(["all", "first"]),
+    default="all",
+    show_default=True,
+    help="Define a lemma by the glosses of all its senses, or of the first (most frequent) "
+    "sense of each part of speech.",
+)
+@format_option("text", "json")
+@quiet_option
+def import_lexicon(
+    source: str, out: Path, wordnet_dir: Path, senses: str, output_format: str, quiet: bool
+) -> None:
+    """Build a dictionary lexicon from SOURCE (wordnet: WordNet 3.0).
+
+    Each lemma becomes a word defined by the content words of its glosses; what was merged,
+    reduced or dropped is counted and printed. Then: kb analyze --dictionary OUT.
+    """
+    from kb.analysis.wordnet import import_wordnet, read_wordnet, wordnet_lexicon_text
+
+    progress = _Progress(quiet)
+    wordnet = progress.run("reading WordNet", lambda: read_wordnet(wordnet_dir))
+    imported = progress.run(
+        "reading glosses",
+        lambda: import_wordnet(wordnet, senses="all" if senses == "all" else "first"),
+    )
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "wordnet.yaml"
+    text = progress.run("writing", lambda: wordnet_lexicon_text(imported, wordnet_dir))
+    path.write_text(text, encoding="utf-8")
+    counts = imported.counts.as_json()
+    if output_format == "json":
+        echo_json({"out": str(path), "senses": senses, **counts})
+        return
+    click.echo(f"wrote {path}: {imported.counts.words:,} words")
+    for key, value in counts.items():
+        if isinstance(value, int):
+            click.echo(f"  {key.replace('_', ' '):<22}{value:>10,}")
