@@ -32,6 +32,8 @@ class LexiconRef(BaseModel):
     model_config = _STRICT
     name: str
     content_hash: str
+    files: list[str]
+    """The lexicon's files, as given when it was trained."""
 
 
 class LevelRecord(BaseModel):
@@ -86,12 +88,16 @@ def save_checkpoint(run: TrainingRun, directory: Path, *, overwrite: bool = Fals
         tensors = {
             name: torch.from_numpy(array[k]).contiguous() for name, array in run.weights.items()
         }
-        save_file(tensors, directory / weights, metadata=_tag(run.lexicon_hash, seed))
+        save_file(tensors, directory / weights, metadata=_tag(run.lexicon.content_hash, seed))
         meta = CheckpointMeta(
             format=FORMAT,
             version=VERSION,
             seed=seed,
-            lexicon=LexiconRef(name=run.lexicon_name, content_hash=run.lexicon_hash),
+            lexicon=LexiconRef(
+                name=run.lexicon.name,
+                content_hash=run.lexicon.content_hash,
+                files=[source.path for source in run.lexicon.sources],
+            ),
             inputs=list(run.words),
             outputs=list(run.primitives),
             config=run.config,
@@ -132,7 +138,8 @@ def load_checkpoint(directory: Path, base: KnowledgeBase, seed: int | None = Non
             f"trained on lexicon {meta.lexicon.name!r} (content hash "
             f"{meta.lexicon.content_hash[:12]}), not on this one ({base.lexicon.name!r}, "
             f"{base.content_hash[:12]})",
-            "give the lexicon it was trained on, or train on this one (kb train)",
+            f"give the lexicon it was trained on ({', '.join(meta.lexicon.files)}), or train "
+            "on this one (kb train)",
         )
     primitives = [word.name for word in base.primitives]
     if meta.inputs != list(base.names) or meta.outputs != primitives:

@@ -65,17 +65,12 @@ def train(
     primitives = tuple(word.name for word in base.primitives)
     nets = Networks(seeds, len(words), len(primitives), config)
     learned: list[Patterns] = []
+    expected: list[np.ndarray] = []  # per level: the output units its words should activate
     results: list[LevelResult] = []
     for level in base.levels:
         nets.restart()
-        targets = (
-            np.broadcast_to(
-                ground_directly(base, level.words), (len(nets), len(level.words), len(primitives))
-            )
-            if level.index == 0
-            else transfer_targets(base, level.words, nets.activations, config.combine)
-        )
-        expected = expected_primitives(base, level.words)
+        targets = _targets(base, level, nets)
+        expected.append(expected_primitives(base, level.words))
         learned.append(Patterns(np.array([base.index(w) for w in level.words]), targets))
         training = Patterns.join(learned) if config.rehearse else learned[-1]
         probes = _probes(learned, config.record_every)
@@ -95,22 +90,29 @@ def train(
                 curves=curves,
                 retention=nets.probe(probes),
                 exact=tuple(
-                    _grounded_exactly(base, nets, earlier)
-                    for earlier in base.levels[: level.index + 1]
+                    _grounded_exactly(nets, part.inputs, should)
+                    for part, should in zip(learned, expected, strict=True)
                 ),
-                target_exact=((targets > ACTIVE_THRESHOLD) == expected).all(axis=2),
+                target_exact=((targets > ACTIVE_THRESHOLD) == expected[-1]).all(axis=2),
             )
         )
     return TrainingRun(
         config=config,
         seeds=nets.seeds,
-        lexicon_name=base.lexicon.name,
-        lexicon_hash=base.content_hash,
+        lexicon=base.lexicon,
         words=words,
         primitives=primitives,
         levels=tuple(results),
         weights=nets.weights(),
     )
+
+
+def _targets(base: KnowledgeBase, level: Level, nets: Networks) -> np.ndarray:
+    """(networks, words, primitives): direct grounding for BG, grounding transfer above."""
+    if level.index == 0:
+        direct = ground_directly(base, level.words)
+        return np.ascontiguousarray(np.broadcast_to(direct, (len(nets), *direct.shape)))
+    return transfer_targets(base, level.words, nets.activations, nets.config.combine)
 
 
 def _probes(learned: Sequence[Patterns], every: int) -> kernel.Probes:
@@ -127,7 +129,6 @@ def _probes(learned: Sequence[Patterns], every: int) -> kernel.Probes:
     )
 
 
-def _grounded_exactly(base: KnowledgeBase, nets: Networks, level: Level) -> np.ndarray:
+def _grounded_exactly(nets: Networks, units: np.ndarray, expected: np.ndarray) -> np.ndarray:
     """(networks, words): whether each word's active outputs are exactly its expansion's."""
-    outputs = nets.activations(np.array([base.index(word) for word in level.words]))
-    return ((outputs > ACTIVE_THRESHOLD) == expected_primitives(base, level.words)).all(axis=2)
+    return ((nets.activations(units) > ACTIVE_THRESHOLD) == expected).all(axis=2)

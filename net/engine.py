@@ -134,10 +134,9 @@ class Networks:
 
     def weights(self) -> dict[str, np.ndarray]:
         """The current weights in torch's layout (``GroundedNet``'s state dict), one per seed."""
-        lag = self.clock - self.state[2]
-        hidden = self.state[0] - self.config.learning_rate * (
-            self._reach[lag][..., None] * self.state[1]
-        )
+        # The closed form the kernel applies, rounded the same way (``_current_row``).
+        step = self.config.learning_rate * self._reach[self.clock - self.state[2]]
+        hidden = self.state[0] - step[..., None] * self.state[1]
         return {
             "hidden.weight": hidden.transpose(0, 2, 1).copy(),
             "hidden.bias": self.state[3].copy(),

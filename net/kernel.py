@@ -87,25 +87,11 @@ def _current_row(
 
 
 @njit(**_JIT)
-def _catch_up(
-    weight: Array,
-    velocity: Array,
-    stamp: Array,
-    word: int,
-    clock: int,
-    lr: float,
-    decay: Array,
-    reach: Array,
-) -> None:
-    """Bring row ``word`` of the hidden weights and its velocity up to step ``clock``."""
-    k = clock - stamp[word]
-    if k > 0:
-        step = lr * reach[k]
-        fade = decay[k]
-        for a in range(weight.shape[1]):
-            weight[word, a] -= step * velocity[word, a]
-            velocity[word, a] *= fade
-        stamp[word] = clock
+def _coast(weight: Array, velocity: Array, step: float, fade: float) -> None:
+    """Steps without gradient, in closed form: ``step`` is lr (m + ... + m^k), ``fade`` m^k."""
+    for a in range(weight.shape[0]):
+        weight[a] -= step * velocity[a]
+        velocity[a] *= fade
 
 
 @njit(**_JIT)
@@ -157,10 +143,10 @@ def train(
     """Run ``order.shape[1]`` steps of every network, from step ``clock``.
 
     ``state`` is the nine arrays (weights and velocities, as in the module docstring);
-    network n presents pattern ``order[n, j]`` at step ``clock + j``: the word
-    ``inputs[p]`` with the target ``targets[n, p]``. After every step that ends a multiple of
-    ``record_every``, the RMSE of each probe group goes into ``curves[n, :, step // every]``.
-    ``probes`` is (words, targets, groups, counts, record_every).
+    network n presents pattern p = ``order[n, j]`` at step ``clock + j``: the word
+    ``inputs[p]`` with the target ``targets[n, p]``. ``probes`` is (words, targets, groups,
+    counts, every): when the steps done reach a multiple s of ``every``, the RMSE of each
+    group of probe patterns goes into ``curves[n, :, s // every]``.
     """
     hw, hv, stamp, hb, hbv, ow, ov, ob, obv = state
     probe_words, probe_targets, probe_groups, probe_counts, every = probes
@@ -172,11 +158,14 @@ def train(
     for n in range(n_nets):
         w1, v1, st, b1, u1 = hw[n], hv[n], stamp[n], hb[n], hbv[n]
         w2, v2, b2, u2 = ow[n], ov[n], ob[n], obv[n]
+        countdown = every - clock % every  # steps to the next probe
         for j in range(order.shape[1]):
             step = clock + j
             pattern = order[n, j]
             word = inputs[pattern]
-            _catch_up(w1, v1, st, word, step, lr, decay, reach)
+            lag = step - st[word]
+            if lag > 0:
+                _coast(w1[word], v1[word], lr * reach[lag], decay[lag])
             _forward(w1[word], b1, w2, b2, slope, hidden, output)
             # Deltas of 1/2 sum (y - t)^2 through sigmoids of slope lambda: f' = lambda y (1 - y).
             for o in range(n_out):
@@ -204,7 +193,9 @@ def train(
                 v1[word, a] = v
                 w1[word, a] -= lr * v
             st[word] = step + 1
-            if (step + 1) % every == 0:
+            countdown -= 1
+            if countdown == 0:
+                countdown = every
                 _probe(
                     n, state, step + 1, lr, slope, reach,
                     probe_words, probe_targets, probe_groups, probe_counts,
@@ -251,7 +242,10 @@ def catch_up(state: State, clock: int, lr: float, decay: Array, reach: Array) ->
     hw, hv, stamp = state[0], state[1], state[2]
     for n in range(hw.shape[0]):
         for word in range(hw.shape[1]):
-            _catch_up(hw[n], hv[n], stamp[n], word, clock, lr, decay, reach)
+            lag = clock - stamp[n, word]
+            if lag > 0:
+                _coast(hw[n, word], hv[n, word], lr * reach[lag], decay[lag])
+                stamp[n, word] = clock
 
 
 def momentum_tables(momentum: float, steps: int) -> tuple[np.ndarray, np.ndarray]:

@@ -46,11 +46,12 @@ def table_i(summary: Summary) -> str:
             f"{level['momentum']:g}",
             "—" if level["paper_rmse"] is None else f"{level['paper_rmse']:.6f}",
             spread(level["final_rmse"]),
+            f"{level['final_rmse']['median']:.6f}",
         ]
         for level in summary["levels"]
     ]
     header = ["stage", "iterations", "learning rate", "momentum", "paper RMSE"]
-    return markdown([*header, f"ours: mean ± sd over {n} seeds"], rows)
+    return markdown([*header, f"ours: mean ± sd over {n} seeds", "ours: median"], rows)
 
 
 def claim_table(summary: Summary) -> str:

@@ -8,6 +8,7 @@ import numpy as np
 import torch
 
 from kb.knowledge import Level
+from kb.model import Lexicon
 from net.config import TrainingConfig
 from net.model import GroundedNet
 
@@ -61,8 +62,8 @@ class TrainingRun:
 
     config: TrainingConfig
     seeds: tuple[int, ...]
-    lexicon_name: str
-    lexicon_hash: str
+    lexicon: Lexicon
+    """The lexicon it was trained on (its ``content_hash`` identifies it)."""
     words: tuple[str, ...]
     """The input units."""
     primitives: tuple[str, ...]
@@ -81,7 +82,11 @@ class TrainingRun:
         """The trained network of ``seed``."""
         k = self.position(seed)
         net = GroundedNet(
-            self.words, self.primitives, self.config, seed=seed, lexicon_hash=self.lexicon_hash
+            self.words,
+            self.primitives,
+            self.config,
+            seed=seed,
+            lexicon_hash=self.lexicon.content_hash,
         )
         net.load_state_dict(
             {name: torch.from_numpy(array[k]) for name, array in self.weights.items()}

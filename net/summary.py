@@ -89,7 +89,11 @@ def summarise(run: TrainingRun) -> dict[str, object]:
             }
         )
     return {
-        "lexicon": {"name": run.lexicon_name, "content_hash": run.lexicon_hash},
+        "lexicon": {
+            "name": run.lexicon.name,
+            "content_hash": run.lexicon.content_hash,
+            "files": [source.path for source in run.lexicon.sources],
+        },
         "seeds": list(run.seeds),
         "config": run.config.model_dump(),
         "claim": {"iteration": CLAIM_ITERATION, "rmse": CLAIM_RMSE},

@@ -135,7 +135,7 @@ def test_replicate_prints_table_i_beside_the_paper_and_writes_the_figures(runner
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
     header = "| stage | iterations | learning rate | momentum | paper RMSE | ours: mean ± sd over 2 seeds |"  # noqa: E501
-    assert header in lines
+    assert f"{header} ours: median |" in lines
     assert any(line.startswith("| BG | 30000 | 0.2 | 0.9 | 0.005840 | 0.00") for line in lines)
     assert any(line.startswith("| HG2 | 30000 | 0.2 | 0.9 | 0.005042 | ") for line in lines)
     assert "## Retention with rehearsal of earlier levels" in lines

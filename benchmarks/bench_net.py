@@ -1,0 +1,209 @@
+"""Speed of the training engine beside a naive per-sample torch loop, in one run, on one core.
+
+    python benchmarks/bench_net.py                       # the whole benchmark (~2 minutes)
+    python benchmarks/bench_net.py --seeds 1,10 --sizes 14 --naive-iterations 5000
+    python benchmarks/bench_net.py --json benchmarks/results/net.json
+
+The paper's curriculum is 3 levels x 30,000 iterations (BG, HG1, HG2, grounding transfer
+between them). Measured, with ``torch.set_num_threads(1)`` and numba's single-threaded kernel:
+
+- the naive loop: ``nn.Sequential`` (Linear, Sigmoid, Linear, Sigmoid) in float64,
+  ``optim.SGD(lr=0.2, momentum=0.9)``, one ``backward()`` per pattern, the same curriculum;
+- ``net.train`` for 1, 10, 100 and 1000 seeds of that curriculum (issue 3 targets: one run
+  under 1 s; 100 seeds under 5 s, aim 2 s, at least 100x the naive loop's throughput);
+- ``net.train`` on lexicons of 14, 1,000 and 10,000 words (8 primitives, the rest defined
+  words over two higher levels), one seed: the cost of an iteration should not grow with the
+  vocabulary. Timed without and with the RMSE curves, whose probes cover every pattern
+  learned so far and so do grow with it.
+
+Times are the best of ``--repeat`` runs (one run for the long ones); the first call, which
+loads the compiled kernels from numba's cache (or compiles them), is timed apart.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+import kb
+import net
+from net.report import markdown
+from net.transfer import COMBINE, ground_directly
+
+PAPER_PRIMITIVES = ("PUSH", "PULL", "GRASP", "RELEASE", "STOP", "SMILE", "FROWN", "NEUTRAL")
+
+
+def naive_curriculum(base: kb.KnowledgeBase, config: net.TrainingConfig, seed: int) -> float:
+    """The whole curriculum with a textbook torch loop; returns seconds."""
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    words, primitives = base.names, [word.name for word in base.primitives]
+    model = nn.Sequential(
+        nn.Linear(len(words), config.hidden),
+        nn.Sigmoid(),
+        nn.Linear(config.hidden, len(primitives)),
+        nn.Sigmoid(),
+    ).double()
+    for parameter in model.parameters():
+        nn.init.uniform_(parameter, -config.init_range, config.init_range)
+
+    def localist(*units: int) -> torch.Tensor:
+        inputs = torch.zeros(len(units), len(words), dtype=torch.float64)
+        inputs[range(len(units)), units] = 1.0
+        return inputs
+
+    started = time.perf_counter()
+    for level in base.levels:
+        units = [base.index(word) for word in level.words]
+        if level.index == 0:
+            targets = torch.from_numpy(ground_directly(base, level.words))
+        else:
+            with torch.no_grad():
+                described = [
+                    [base.index(used) for used in base[w].description] for w in level.words
+                ]
+                combined = [COMBINE[config.combine](model(localist(*d)).numpy()) for d in described]
+            targets = torch.from_numpy(np.stack(combined))
+        sgd = torch.optim.SGD(model.parameters(), lr=config.learning_rate, momentum=config.momentum)
+        order = np.concatenate(
+            [rng.permutation(len(units)) for _ in range(-(-config.iterations // len(units)))]
+        )[: config.iterations]
+        for pattern in order.tolist():
+            sgd.zero_grad()
+            loss = 0.5 * ((model(localist(units[pattern]))[0] - targets[pattern]) ** 2).sum()
+            loss.backward()
+            sgd.step()
+    return time.perf_counter() - started
+
+
+def ours(base: kb.KnowledgeBase, config: net.TrainingConfig, n_seeds: int, repeat: int) -> float:
+    """Best time of ``net.train`` over ``repeat`` runs of ``n_seeds`` seeds."""
+    best = float("inf")
+    for _ in range(repeat):
+        started = time.perf_counter()
+        net.train(base, config, seeds=range(n_seeds))
+        best = min(best, time.perf_counter() - started)
+    return best
+
+
+def synthetic_lexicon(n_words: int, seed: int = 0) -> kb.KnowledgeBase:
+    """The paper's 8 primitives and ``n_words - 8`` defined words: half at HG1 (2-3
+    primitives), half at HG2 (an HG1 word and 1-2 primitives)."""
+    rng = random.Random(seed)
+    n_defined = n_words - len(PAPER_PRIMITIVES)
+    hg1 = [f"W{i:05d}" for i in range(n_defined // 2)]
+    hg2 = [f"W{i:05d}" for i in range(len(hg1), n_defined)]
+    lines = ["primitives:"] + [f"  {p}: {p.lower()}" for p in PAPER_PRIMITIVES] + ["words:"]
+    for name in hg1:
+        lines.append(f"  {name}: {' and '.join(rng.sample(PAPER_PRIMITIVES, rng.randint(2, 3)))}")
+    for name in hg2:
+        parts = [rng.choice(hg1), *rng.sample(PAPER_PRIMITIVES, rng.randint(1, 2))]
+        lines.append(f"  {name}: {' and '.join(parts)}")
+    return kb.loads("\n".join(lines) + "\n")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", default="1,10,100,1000", help="batch sizes to time")
+    parser.add_argument("--sizes", default="14,1000,10000", help="lexicon sizes to time")
+    parser.add_argument("--repeat", type=int, default=3, help="runs per short measurement")
+    parser.add_argument(
+        "--naive-iterations", type=int, default=30_000, help="per level, for the naive loop"
+    )
+    parser.add_argument("--json", type=Path, help="also write the figures here")
+    args = parser.parse_args()
+    torch.set_num_threads(1)
+    paper, config = kb.load(), net.TrainingConfig()
+    levels = len(paper.levels)
+    figures: dict[str, object] = {"torch_threads": torch.get_num_threads()}
+
+    started = time.perf_counter()
+    net.train(paper, net.TrainingConfig(iterations=10), seeds=[0])
+    figures["first_call_seconds"] = time.perf_counter() - started
+    print(
+        f"first call (compiled kernels loaded or compiled): {figures['first_call_seconds']:.2f} s"
+    )
+
+    naive_config = config.model_copy(update={"iterations": args.naive_iterations})
+    naive = naive_curriculum(paper, naive_config, seed=0)
+    naive_us = 1e6 * naive / (levels * args.naive_iterations)
+    steps = levels * config.iterations
+    figures["naive"] = {"iterations": levels * args.naive_iterations, "seconds": naive}
+    print(
+        f"naive torch loop: {naive:.2f} s for {levels} x {args.naive_iterations:,} iterations: "
+        f"{naive_us:.0f} µs an iteration, {naive_us * steps / 1e6:.1f} s a curriculum"
+    )
+
+    rows, table = [], []
+    for n in map(int, args.seeds.split(",")):
+        seconds = ours(paper, config, n, args.repeat if n <= 100 else 1)
+        naive_same = naive_us * 1e-6 * steps * n
+        rows.append({"seeds": n, "seconds": seconds, "naive_seconds_extrapolated": naive_same})
+        table.append(
+            [
+                str(n),
+                f"{seconds:.3f}",
+                f"{1e6 * seconds / steps:.1f}",
+                f"{1e6 * seconds / steps / n:.3f}",
+                f"{naive_same:,.0f}",
+                f"{naive_same / seconds:,.0f}x",
+            ]
+        )
+    figures["seeds"] = rows
+    print("\n## Seeds: the paper's curriculum (3 x 30,000 iterations)\n")
+    header = ["seeds", "seconds", "µs an iteration", "µs a network-iteration"]
+    print(markdown([*header, "naive loop, same work: s", "speed-up"], table))
+
+    rows, table = [], []
+    quiet = config.model_copy(update={"record_every": config.iterations})
+    tenth = quiet.model_copy(update={"iterations": config.iterations // 10})
+    short = config.model_copy(update={"iterations": min(2000, args.naive_iterations)})
+    for size in map(int, args.sizes.split(",")):
+        base = paper if size == len(paper) else synthetic_lexicon(size)
+        whole = ours(base, quiet, 1, args.repeat)
+        part = ours(base, tenth, 1, args.repeat)
+        # Two lengths of run separate the cost of an iteration from the cost of a level
+        # (initialising, transferring targets, checking every word's grounding).
+        per_iteration = (whole - part) / (levels * (quiet.iterations - tenth.iterations))
+        per_level = (part - levels * tenth.iterations * per_iteration) / levels
+        recorded = ours(base, config, 1, 1)
+        naive_size = 1e6 * naive_curriculum(base, short, 0) / (levels * short.iterations)
+        rows.append(
+            {
+                "words": size,
+                "seconds": whole,
+                "us_per_iteration": 1e6 * per_iteration,
+                "seconds_per_level": per_level,
+                "seconds_with_curves": recorded,
+                "naive_us_per_iteration": naive_size,
+            }
+        )
+        table.append(
+            [
+                f"{size:,}",
+                f"{whole:.3f}",
+                f"{1e6 * per_iteration:.3f}",
+                f"{per_level:.4f}",
+                f"{recorded:.2f}",
+                f"{naive_size:.0f}",
+            ]
+        )
+    figures["sizes"] = rows
+    print("\n## Lexicon size: one seed, 3 x 30,000 iterations, 8 primitives\n")
+    header = ["words", "seconds", "µs an iteration", "s a level (fixed)"]
+    header += ["with RMSE curves: s", "naive loop: µs an iteration"]
+    print(markdown(header, table))
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(figures, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()
