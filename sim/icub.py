@@ -159,7 +159,7 @@ class ICub(Embodiment):
         return np.array([0.34, -0.20, PELVIS_HEIGHT + 0.08]), self.palm_down(-0.4)
 
     def toward_pose(self) -> Pose:
-        return np.array([0.20, -0.10, PELVIS_HEIGHT + 0.10]), self.palm_down(1.2)
+        return np.array([0.20, -0.17, PELVIS_HEIGHT + 0.12]), self.palm_down(0.9)
 
     def open_hand(self) -> list[Motion]:
         return [Instant("open the hand", self._open)]

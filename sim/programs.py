@@ -46,6 +46,8 @@ HOLD_TIME = 1.0
 """s STOP keeps the posture."""
 SETTLE_TIME = 1.0
 """s at most to wait for a released or pushed object to come to rest."""
+FACE_TIME = 0.5
+"""s a face program keeps the expression on before the next action (the LEDs switch at once)."""
 HAND_TOLERANCE = 0.01
 """m within which MOVE_ARM_AWAY and MOVE_ARM_TOWARD must bring the hand."""
 TABLE_MARGIN = 0.008
@@ -326,6 +328,7 @@ def _expression(name: str) -> Callable[[Embodiment], Program]:
 
     def program(body: Embodiment) -> Program:
         yield Instant(f"show {code}", lambda: body.face.show(name))
+        yield Hold(f"keep showing {code}", FACE_TIME)
         shown = body.face.visible()
         if shown != code:
             return Outcome(False, f"the face shows {shown or 'nothing'}, not {code}")

@@ -25,10 +25,11 @@ WAIT = "wait"
 
 
 class Observer(Protocol):
-    """Something that looks at the world after every physics step (a camera, a recorder)."""
+    """Something that looks at the world before the first step and after every step (a
+    camera, a recorder)."""
 
     def observe(self, world: World, body: Embodiment) -> None:
-        """Called after each physics step."""
+        """Look at the world as it is now."""
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,7 @@ class ActionQueue:
         did not run are recorded with ``ran`` false and the reason.
         """
         records: list[ActionRecord] = []
+        self._observe()
         while self._queue:
             item = self._queue.popleft()
             start = self.world.time
@@ -118,8 +120,11 @@ class ActionQueue:
                 return motion.timed_out(self.body)
             self.body.apply()
             self.world.step()
-            for observer in self.observers:
-                observer.observe(self.world, self.body)
+            self._observe()
+
+    def _observe(self) -> None:
+        for observer in self.observers:
+            observer.observe(self.world, self.body)
 
 
 def _wait(seconds: float) -> Program:

@@ -42,8 +42,8 @@ def simulate(
     bit. ``frames`` (a directory) and ``video`` (``.mp4`` or ``.gif``) save what a camera
     sees; ``trajectory`` records joints, hand and object along the way.
 
-    >>> episode = simulate(["smile", "stop"], seed=1)  # doctest: +SKIP
-    >>> [(action.name, action.achieved) for action in episode.actions]  # doctest: +SKIP
+    >>> episode = simulate(["smile", "stop"], seed=1)
+    >>> [(action.name, action.achieved) for action in episode.actions]
     [('smile', True), ('stop', True)]
     """
     for name in plan:

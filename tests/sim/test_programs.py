@@ -1,0 +1,100 @@
+"""Every motor program achieves its physical outcome on its own, from the home posture, and
+every word of the paper's lexicon runs end to end with every outcome achieved."""
+
+import numpy as np
+import pytest
+
+import kb
+from sim import MOTOR_PROGRAM_NAMES, Scene, SceneObject, simulate
+
+SEEDS = (0, 1, 2, 3, 4)
+WORDS = kb.load().names  # the paper's 14 words
+
+
+def _failures(episode):
+    return [(a.name, a.reason) for a in episode.actions if not a.achieved]
+
+
+@pytest.mark.parametrize("program", MOTOR_PROGRAM_NAMES)
+def test_each_program_achieves_its_outcome_from_home(program):
+    episode = simulate([program], seed=0)
+    assert episode.achieved, _failures(episode)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("program", MOTOR_PROGRAM_NAMES)
+def test_each_program_achieves_its_outcome_for_five_seeds(program, seed):
+    episode = simulate([program], seed=seed)
+    assert episode.achieved, _failures(episode)
+
+
+@pytest.mark.parametrize("word", WORDS)
+def test_every_word_of_the_paper_runs_with_every_outcome_achieved(word, word_plans):
+    episode = simulate(word_plans[word], seed=0)
+    assert [a.name for a in episode.actions] == word_plans[word]
+    assert episode.achieved, _failures(episode)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", SEEDS[1:])
+@pytest.mark.parametrize("word", WORDS)
+def test_every_word_runs_for_more_seeds(word, seed, word_plans):
+    episode = simulate(word_plans[word], seed=seed)
+    assert episode.achieved, _failures(episode)
+
+
+def test_the_paper_has_fourteen_words():
+    assert len(WORDS) == 14
+
+
+def test_push_and_pull_move_the_object_by_five_centimetres_at_least():
+    push = simulate(["push"], seed=1).actions[0]
+    pull = simulate(["pull"], seed=1).actions[0]
+    assert push.measured["moved"] >= 0.05
+    assert pull.measured["moved"] >= 0.05
+
+
+def test_grasp_lifts_the_object_with_the_hand():
+    episode = simulate(["grasp"], seed=2, trajectory=True)
+    record = episode.actions[0]
+    assert record.measured["rise"] == pytest.approx(record.measured["hand_rise"], abs=0.005)
+    trajectory = episode.trajectory
+    assert trajectory is not None and trajectory.object is not None
+    assert trajectory.object[-1, 2] - trajectory.object[0, 2] > 0.04
+
+
+def test_a_missing_object_makes_grasp_fail_with_a_reason():
+    episode = simulate(["grasp", "push", "smile"], scene=Scene(object=None))
+    grasp, push, smile = episode.actions
+    assert not grasp.achieved and "no object" in grasp.reason
+    assert not push.achieved and "no object" in push.reason
+    assert smile.achieved  # the episode goes on
+
+
+def test_an_object_out_of_reach_fails_with_a_reason():
+    far = Scene(object=SceneObject(position=(0.58, 0.3)))
+    episode = simulate(["grasp"], scene=far)
+    assert not episode.achieved
+    assert "reach" in episode.actions[0].reason
+
+
+def test_stop_on_failure_runs_nothing_after_the_first_failure():
+    episode = simulate(["grasp", "smile"], scene=Scene(object=None), stop_on_failure=True)
+    grasp, smile = episode.actions
+    assert not grasp.achieved
+    assert not smile.ran and not smile.achieved and "grasp failed" in smile.reason
+
+
+def test_the_same_seed_gives_the_same_episode_bit_for_bit():
+    first = simulate(["grasp", "push", "release"], seed=7, trajectory=True)
+    second = simulate(["grasp", "push", "release"], seed=7, trajectory=True)
+    assert first.actions == second.actions
+    assert first.object_start == second.object_start
+    assert first.trajectory is not None and second.trajectory is not None
+    assert np.array_equal(first.trajectory.joints, second.trajectory.joints)
+    assert np.array_equal(first.trajectory.object, second.trajectory.object)
+
+
+def test_another_seed_puts_the_object_elsewhere():
+    assert simulate([], seed=1).object_start != simulate([], seed=2).object_start

@@ -1,0 +1,96 @@
+"""``kb run`` as a user types it: text and JSON output, exit statuses, recordings."""
+
+import json
+import os
+
+import pytest
+from click.testing import CliRunner
+
+from kb.cli import cli
+
+
+@pytest.fixture
+def runner() -> CliRunner:
+    return CliRunner()
+
+
+def test_run_prints_each_step_and_exits_0_when_every_outcome_is_achieved(runner):
+    result = runner.invoke(cli, ["run", "KEEP", "--seed", "1"])
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    assert lines[0].startswith("KEEP on icub (seed 1, object at (")
+    assert lines[0].endswith("): GRASP STOP")
+    assert " GRASP  ok " in lines[1] and " STOP   ok " in lines[2]
+    assert lines[-1].startswith("2/2 outcomes achieved;")
+
+
+def test_run_json_lists_the_actions_with_their_outcomes(runner):
+    result = runner.invoke(cli, ["run", "ACCEPT", "--format", "json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert data["word"] == "ACCEPT" and data["robot"] == "icub" and data["seed"] == 0
+    assert data["plan"] == ["GRASP", "STOP", "SMILE", "STOP"]
+    names = [action["name"] for action in data["actions"]]
+    assert names == ["grasp", "stop", "smile", "stop"]
+    for action in data["actions"]:
+        assert {"name", "start", "end", "achieved", "reason", "word"} <= set(action)
+        assert action["achieved"] is True
+        assert action["end"] >= action["start"]
+
+
+def test_run_exits_1_when_an_outcome_is_not_achieved(runner, scene_file):
+    empty = scene_file("object: null\n")
+    result = runner.invoke(cli, ["run", "GIVE", "--scene", str(empty), "--format", "json"])
+    assert result.exit_code == 1
+    grasp = json.loads(result.output)["actions"][0]
+    assert grasp["achieved"] is False and "no object" in grasp["reason"]
+
+
+def test_stop_on_failure_marks_the_rest_as_not_run(runner, scene_file):
+    empty = scene_file("object: null\n")
+    result = runner.invoke(cli, ["run", "GIVE", "--scene", str(empty), "--stop-on-failure"])
+    assert result.exit_code == 1
+    assert result.output.count(" skip ") == 2
+
+
+def test_a_bad_scene_file_is_a_usage_error(runner, scene_file):
+    bad = scene_file("object:\n  mass: heavy\n")
+    result = runner.invoke(cli, ["run", "GRASP", "--scene", str(bad)])
+    assert result.exit_code == 2
+    assert f"{bad}:2: object.mass" in result.output
+
+
+def test_an_unknown_word_is_an_error_with_a_suggestion(runner):
+    result = runner.invoke(cli, ["run", "GRAPS"])
+    assert result.exit_code == 1
+    assert "did you mean 'GRASP'" in result.output
+
+
+def test_frames_video_and_trajectory_are_written(runner, tmp_path):
+    frames = tmp_path / "frames"
+    video = tmp_path / "smile.gif"
+    trajectory = tmp_path / "trajectory.csv"
+    args = ["run", "SMILE", "--frames", str(frames), "--video", str(video)]
+    result = runner.invoke(cli, [*args, "--trajectory", str(trajectory)])
+    assert result.exit_code == 0, result.output
+    # SMILE shows the face for half a second: frames at 0, 0.1, ..., 0.5 s.
+    assert sorted(p.name for p in frames.iterdir()) == [f"frame_{i:05d}.png" for i in range(6)]
+    assert video.stat().st_size > 0
+    header = trajectory.read_text().splitlines()[0].split(",")
+    assert header[0] == "time" and "r_elbow" in header and header[-1] == "object_z"
+
+
+def test_stop_gives_frames_at_the_camera_rate(runner, tmp_path):
+    frames = tmp_path / "frames"
+    result = runner.invoke(cli, ["run", "STOP", "--frames", str(frames)])
+    assert result.exit_code == 0, result.output
+    assert len(list(frames.glob("frame_*.png"))) == 11  # 0 to 1 s at 10 frames per second
+
+
+def test_gui_without_a_display_is_a_clear_error(runner, monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    if os.name != "posix":
+        pytest.skip("the display check is for X11")
+    result = runner.invoke(cli, ["run", "SMILE", "--gui"])
+    assert result.exit_code == 1
+    assert "--gui needs a display" in result.output

@@ -1,0 +1,61 @@
+"""Scenes as a user writes them: defaults, seeded placement, errors with their line."""
+
+import numpy as np
+import pytest
+
+from sim import Scene, SceneError, load_scene
+from sim.scene import Region, SceneObject
+
+
+def test_an_empty_file_is_the_default_scene(scene_file):
+    assert load_scene(scene_file("")) == Scene()
+
+
+def test_a_file_overrides_only_what_it_names(scene_file):
+    scene = load_scene(scene_file("object:\n  mass: 0.3\n  colour: [0, 0, 1, 1]\n"))
+    assert scene.object is not None
+    assert scene.object.mass == 0.3
+    assert scene.object.colour == (0, 0, 1, 1)
+    assert scene.object.size == SceneObject().size
+    assert scene.table == Scene().table
+
+
+def test_object_null_leaves_the_table_empty(scene_file):
+    assert load_scene(scene_file("object: null\n")).object is None
+
+
+def test_a_bad_value_names_its_field_and_line(scene_file):
+    path = scene_file("table:\n  height: 0.55\nobject:\n  shape: cube\n  mass: -1\n")
+    with pytest.raises(SceneError) as caught:
+        load_scene(path)
+    assert str(caught.value).startswith(f"{path}:5: object.mass:")
+
+
+def test_an_unknown_key_is_refused(scene_file):
+    with pytest.raises(SceneError, match=r":2: object.weight: Extra inputs"):
+        load_scene(scene_file("object:\n  weight: 1\n"))
+
+
+def test_bad_yaml_and_missing_file_are_scene_errors(scene_file, tmp_path):
+    with pytest.raises(SceneError, match="not valid YAML"):
+        load_scene(scene_file("object: [\n"))
+    with pytest.raises(SceneError, match="cannot read"):
+        load_scene(tmp_path / "missing.yaml")
+
+
+def test_a_region_off_the_table_is_refused(scene_file):
+    with pytest.raises(SceneError, match="outside the table top"):
+        load_scene(scene_file("object:\n  region: {x: [0.0, 0.05], y: [-0.1, 0.1]}\n"))
+
+
+def test_the_same_seed_places_the_object_at_the_same_spot():
+    spec = SceneObject(region=Region(x=(0.2, 0.3), y=(-0.2, -0.1)))
+    first = spec.place(np.random.default_rng(5))
+    assert first == spec.place(np.random.default_rng(5))
+    assert first != spec.place(np.random.default_rng(6))
+    assert 0.2 <= first[0] <= 0.3 and -0.2 <= first[1] <= -0.1
+
+
+def test_a_fixed_position_ignores_the_seed():
+    spec = SceneObject(position=(0.25, -0.12))
+    assert spec.place(np.random.default_rng(1)) == spec.place(np.random.default_rng(2))
