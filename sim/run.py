@@ -64,7 +64,7 @@ def simulate(
     tracker = TrajectoryRecorder() if trajectory else None
     body: Embodiment | None = None
     try:
-        body = _embodiment(robot, world, self_collision)
+        body = embodiment(robot, world, self_collision)
         observers: list[Observer] = [o for o in (recorder, tracker) if o is not None]
         if gui:
             observers.append(RealTime())
@@ -87,7 +87,8 @@ def simulate(
     )
 
 
-def _embodiment(robot: str, world: World, self_collision: bool) -> Embodiment:
+def embodiment(robot: str, world: World, self_collision: bool) -> Embodiment:
+    """The embodiment ``robot`` loaded into ``world``."""
     if robot == "panda":
         from sim.panda import Panda
 
