@@ -13,18 +13,21 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from net.results import LevelResult, TrainingRun
-from net.summary import CLAIM_ITERATION, CLAIM_RMSE, PAPER_RMSE
+from net.summary import CLAIM_ITERATION, CLAIM_RMSE, paper_rmse
 
 
-def stage_figure(level: LevelResult, path: Path, title: str | None = None) -> Path:
-    """The RMSE of ``level`` during its own stage, over every seed of the run."""
+def stage_figure(
+    level: LevelResult, path: Path, paper: float | None = None, title: str | None = None
+) -> Path:
+    """The RMSE of ``level`` during its own stage, over every seed of the run, with the
+    paper's final value (``paper``) starred if given."""
     figure = Figure(figsize=(6.4, 4.0), layout="constrained")
     axes = figure.add_subplot()
     _spread(axes, level.iterations, level.curves[:, -1], "C0", f"{level.name} words")
     axes.axhline(CLAIM_RMSE, color="grey", linestyle="--", linewidth=0.8, label="0.02")
     axes.axvline(CLAIM_ITERATION, color="grey", linestyle=":", linewidth=0.8)
-    if level.name in PAPER_RMSE:
-        axes.plot(level.iterations[-1], PAPER_RMSE[level.name], "k*", label="paper, end of stage")
+    if paper is not None:
+        axes.plot(level.iterations[-1], paper, "k*", label="paper, end of stage")
     n = level.curves.shape[0]
     axes.set_title(title or f"RMSE during the {level.name} stage ({n} seeds)")
     _finish(axes, "iteration of the stage")
@@ -57,7 +60,11 @@ def write_figures(
     file name) and ``retention.png``."""
     names = names or {}
     paths = [
-        stage_figure(level, directory / names.get(level.name, f"rmse-{level.name}.png"))
+        stage_figure(
+            level,
+            directory / names.get(level.name, f"rmse-{level.name}.png"),
+            paper_rmse(run, level.name),
+        )
         for level in run.levels
     ]
     return [*paths, retention_figure(run, directory / names.get("retention", "retention.png"))]

@@ -106,6 +106,26 @@ def fidelity_table(summary: Summary) -> str:
     return markdown(["", *names, "its targets exact"], rows)
 
 
+def run_text(summary: Summary, setup: str = "") -> str:
+    """Table I, the paper's claim, retention and fidelity, each under a heading."""
+    claim = summary["claim"]
+    after = f" ({setup})" if setup else ""
+    return "\n\n".join(
+        [
+            f"## Table I{after}: final RMSE of each stage over {len(summary['seeds'])} seeds",
+            table_i(summary),
+            f"## The paper's claim{after}: RMSE below {claim['rmse']:g} after "
+            f"{claim['iteration']:,} iterations of each stage",
+            claim_table(summary),
+            f"## Retention{after}: each level's RMSE after each stage, against its own targets",
+            retention_table(summary),
+            f"## Fidelity{after}: fraction of words whose outputs above 0.5 are exactly the "
+            "primitives of their expansion",
+            fidelity_table(summary),
+        ]
+    )
+
+
 def comparison_table(summaries: Mapping[str, Summary]) -> str:
     """At the end of the curriculum, each level's RMSE and fidelity under each setup."""
     columns = list(summaries)

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
+from functools import cache
 
 import numpy as np
 
+import kb
 from kb.knowledge import Level
 from net.results import TrainingRun
 
@@ -17,6 +19,18 @@ smaller than 0.02" (Section IV.A)."""
 
 PAPER_RMSE = {"BG": 0.005840, "HG1": 0.005620, "HG2": 0.005042}
 """The RMSE at the end of each stage, from the paper's Table I (one run, seed not given)."""
+
+
+def paper_rmse(run: TrainingRun, level: str) -> float | None:
+    """The paper's RMSE for ``level``, if ``run`` trained the paper's (shipped) lexicon."""
+    if run.lexicon.content_hash != _shipped_hash():
+        return None
+    return PAPER_RMSE.get(level)
+
+
+@cache
+def _shipped_hash() -> str:
+    return kb.load().content_hash
 
 
 @dataclass(frozen=True)
@@ -68,7 +82,7 @@ def summarise(run: TrainingRun) -> dict[str, object]:
                 "learning_rate": run.config.learning_rate,
                 "momentum": run.config.momentum,
                 "final_rmse": asdict(Spread.of(result.final_rmse)),
-                "paper_rmse": PAPER_RMSE.get(result.name),
+                "paper_rmse": paper_rmse(run, result.name),
                 "below_claim_at_claim_iteration": None
                 if at_claim is None
                 else float((at_claim < CLAIM_RMSE).mean()),

@@ -121,12 +121,8 @@ def train(
     if output_format == "json":
         echo_json(summary)
         return
-    click.echo(f"{base.lexicon.name}: {len(seeds)} seeds, {seconds:.1f} s\n")
-    click.echo(_levels_table(summary) + "\n")
-    click.echo("Retention: each level's RMSE after each stage\n")
-    click.echo(report.retention_table(summary) + "\n")
-    click.echo("Fidelity: fraction of words whose outputs above 0.5 are their expansion's\n")
-    click.echo(report.fidelity_table(summary) + "\n")
+    click.echo(f"# {base.lexicon.name}: {len(seeds)} seeds, {seconds:.1f} s\n")
+    click.echo(report.run_text(summary) + "\n")
     click.echo(f"wrote {len(seeds)} checkpoints, summary.json and figures to {out}")
 
 
@@ -246,52 +242,16 @@ def replicate(
 
 
 def _replication_text(base: KnowledgeBase, summaries: dict[str, Any]) -> str:
-    published = summaries["published"]
-    n = len(published["seeds"])
+    n = len(summaries["published"]["seeds"])
     return "\n\n".join(
         [
-            f"# Table I, {base.lexicon.name}: paper (one run) and ours ({n} seeds)",
-            report.table_i(published),
-            "## The paper's claim: RMSE below 0.02 after 5,000 iterations of each stage",
-            report.claim_table(published),
-            "## Retention without rehearsal (the paper's setup): each level's RMSE, stage by stage",
-            report.retention_table(published),
-            "## Fidelity without rehearsal: fraction of words grounded exactly",
-            report.fidelity_table(published),
-            "## Retention with rehearsal of earlier levels",
-            report.retention_table(summaries["rehearsal"]),
-            "## Fidelity with rehearsal",
-            report.fidelity_table(summaries["rehearsal"]),
+            f"# The paper's experiment on {base.lexicon.name}, {n} seeds",
+            report.run_text(summaries["published"], "as published, no rehearsal"),
+            report.run_text(summaries["rehearsal"], "with rehearsal"),
             "## At the end of the curriculum, without and with rehearsal",
             report.comparison_table(summaries),
         ]
     )
-
-
-def _levels_table(summary: dict[str, Any]) -> str:
-    claim = summary["claim"]
-    rows = []
-    for level in summary["levels"]:
-        at = level["below_claim_at_claim_iteration"]
-        rows.append(
-            [
-                level["name"],
-                str(len(level["words"])),
-                report.spread(level["final_rmse"]),
-                f"{level['final_rmse']['median']:.6f}",
-                "—" if at is None else f"{100 * at:.0f}%",
-                f"{level['fidelity'][level['name']]:.3f}",
-            ]
-        )
-    header = [
-        "stage",
-        "words",
-        "final RMSE: mean ± sd",
-        "median",
-        f"< {claim['rmse']:g} at {claim['iteration']:,}",
-        "fidelity",
-    ]
-    return report.markdown(header, rows)
 
 
 @contextmanager

@@ -22,8 +22,11 @@ def trained(tmp_path_factory):
 
 def test_train_prints_the_table_and_writes_checkpoints_summary_and_figures(trained):
     out, output = trained
-    assert "| BG | 8 |" in output and "| HG2 | 3 |" in output
-    assert "Retention" in output and "Fidelity" in output
+    lines = output.splitlines()
+    assert any(line.startswith("| BG | 3000 | 0.2 | 0.9 | 0.005840 | 0.0") for line in lines)
+    assert any(line.startswith("| HG2 | 3000 | 0.2 | 0.9 | 0.005042 | ") for line in lines)
+    for heading in ["## Table I", "## The paper's claim", "## Retention", "## Fidelity"]:
+        assert any(line.startswith(heading) for line in lines), heading
     names = sorted(path.name for path in out.iterdir())
     assert names == [
         "retention.png",
@@ -61,6 +64,7 @@ def test_train_json_a_config_file_and_options(runner, tmp_path, four_levels_file
     assert summary["config"]["iterations"] == 1000
     assert [level["name"] for level in summary["levels"]] == ["BG", "HG1", "HG2", "HG3"]
     assert summary["levels"][0]["below_claim_at_claim_iteration"] is None  # no iteration 5,000
+    assert summary["levels"][0]["paper_rmse"] is None  # not the paper's lexicon
 
 
 def test_train_with_a_bad_config_is_a_usage_error_that_says_where(runner, tmp_path):
@@ -138,7 +142,7 @@ def test_replicate_prints_table_i_beside_the_paper_and_writes_the_figures(runner
     assert f"{header} ours: median |" in lines
     assert any(line.startswith("| BG | 30000 | 0.2 | 0.9 | 0.005840 | 0.00") for line in lines)
     assert any(line.startswith("| HG2 | 30000 | 0.2 | 0.9 | 0.005042 | ") for line in lines)
-    assert "## Retention with rehearsal of earlier levels" in lines
+    assert any(line.startswith("## Retention (with rehearsal)") for line in lines)
     for name in ["fig3-BG.png", "fig5-HG1.png", "fig6-HG2.png", "retention.png", "replication.md"]:
         assert (out / name).is_file(), name
     data = json.loads((out / "replication.json").read_text())
