@@ -1,0 +1,173 @@
+"""Kernel, core, satellites and grounding sets of small dictionaries whose answers are known,
+and minimum grounding sets checked against brute force."""
+
+from itertools import combinations
+
+import networkx as nx
+import numpy as np
+import pytest
+
+import kb
+from kb.analysis.dictionary import analyze_dictionary, induced_curriculum
+from kb.analysis.grounding_set import minimum_grounding_set
+
+# Edges run from defining word to defined word: "A: [B]" is the edge B -> A.
+DICTIONARY = """
+primitives:
+  P: ~           # no definition: only direct grounding gives it a meaning
+words:
+  A: [B]         # A, B, C define each other in a cycle: the core
+  B: [C, H]
+  C: [A]
+  H: [P]         # H is learnt from P alone
+  D: [A, E]      # D and E define each other and are fed by the core: a satellite
+  E: [D, P]
+  F: [D]         # F and G define no word of the kernel: outside it
+  G: [F, A]
+"""
+
+
+def brute_force_minimum(graph: nx.DiGraph) -> int:
+    """The size of a smallest set holding every undefined word and breaking every cycle."""
+    undefined = {v for v in graph if graph.in_degree(v) == 0}
+    others = [v for v in graph if v not in undefined]
+    for size in range(len(others) + 1):
+        for chosen in combinations(others, size):
+            rest = graph.subgraph(set(others) - set(chosen))
+            if nx.is_directed_acyclic_graph(rest):
+                return size + len(undefined)
+    raise AssertionError("unreachable: removing every word leaves no cycle")
+
+
+def breaks_every_cycle(graph: nx.DiGraph, words) -> bool:
+    return nx.is_directed_acyclic_graph(graph.subgraph(set(graph) - set(words)))
+
+
+def random_dictionary(seed: int, size: int, density: float) -> nx.DiGraph:
+    rng = np.random.default_rng(seed)
+    graph = nx.DiGraph()
+    graph.add_nodes_from(f"W{i}" for i in range(size))
+    graph.add_edges_from(
+        (f"W{i}", f"W{j}") for i in range(size) for j in range(size) if rng.random() < density
+    )
+    return graph
+
+
+@pytest.fixture
+def dictionary(write):
+    return kb.load_dictionary([write(DICTIONARY)])
+
+
+def test_kernel_core_and_satellites_of_a_known_dictionary(dictionary):
+    _, graph = dictionary
+    found = analyze_dictionary(graph)
+    assert found.undefined == ("P",)
+    assert set(found.kernel) == {"A", "B", "C", "H", "D", "E", "P"}
+    # Without setting P and H aside, P would be the only component nothing feeds.
+    assert found.core == ("A", "B", "C")
+    assert found.core_components == 1
+    assert set(found.satellites) == {"H", "D", "E", "P"}
+    assert found.satellite_components == 3
+    assert found.component_sizes == (3, 2, 1, 1)
+
+
+def test_the_grounding_set_of_a_known_dictionary_is_minimum(dictionary):
+    _, graph = dictionary
+    grounding = analyze_dictionary(graph).grounding_set
+    assert grounding.size == 3 == brute_force_minimum(graph)
+    assert "P" in grounding.words
+    assert len(set(grounding.words) & {"A", "B", "C"}) == 1
+    assert len(set(grounding.words) & {"D", "E"}) == 1
+    assert grounding.optimal and grounding.lower_bound == 3
+    assert breaks_every_cycle(graph, grounding.words)
+
+
+def test_the_curriculum_puts_every_word_above_its_definition(dictionary):
+    _, graph = dictionary
+    found = analyze_dictionary(graph)
+    level = {word: lv.index for lv in found.curriculum for word in lv.words}
+    assert set(found.curriculum[0].words) == set(found.grounding_set.words)
+    assert set(level) == set(graph)
+    for definer, defined in graph.edges:
+        if defined not in found.grounding_set.words:
+            assert level[definer] < level[defined]
+
+
+def test_a_dag_has_an_empty_kernel_and_its_primitives_ground_it():
+    base = kb.load()
+    found = analyze_dictionary(base.graph)
+    assert found.kernel == found.core == found.satellites == ()
+    assert found.grounding_set.words == tuple(word.name for word in base.primitives)
+    assert [lv.words for lv in found.curriculum] == [lv.words for lv in base.levels]
+
+
+def test_a_word_that_defines_itself_must_be_grounded():
+    graph = nx.DiGraph([("SELF", "SELF"), ("SELF", "OTHER"), ("ROOT", "SELF")])
+    found = analyze_dictionary(graph)
+    assert "SELF" in found.kernel
+    assert found.grounding_set.words == ("SELF", "ROOT")
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_the_exact_solver_finds_the_brute_force_minimum(seed):
+    graph = random_dictionary(seed, size=8 + seed % 7, density=0.25)
+    found = analyze_dictionary(graph, time_limit=30)
+    assert found.grounding_set.optimal
+    assert found.grounding_set.size == brute_force_minimum(graph)
+    assert breaks_every_cycle(graph, found.grounding_set.words)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_the_heuristic_is_a_grounding_set_above_its_lower_bound(seed):
+    graph = random_dictionary(seed, size=8 + seed % 7, density=0.25)
+    heuristic = analyze_dictionary(graph, exact=False).grounding_set
+    minimum = brute_force_minimum(graph)
+    assert breaks_every_cycle(graph, heuristic.words)
+    assert heuristic.lower_bound <= minimum <= heuristic.size
+
+
+@pytest.mark.parametrize("sizes", [(3,), (4,), (5,), (3, 4), (3, 3, 6)])
+def test_exact_and_heuristic_agree_on_complete_dictionaries(sizes):
+    # Every word defines every other one in each group: no reduction rule applies, and every
+    # grounding set leaves one word per group ungrounded, which is what the greedy finds.
+    graph = nx.DiGraph()
+    for group, size in enumerate(sizes):
+        words = [f"G{group}_{i}" for i in range(size)]
+        graph.add_edges_from((u, v) for u in words for v in words if u != v)
+    exact = minimum_grounding_set(graph, time_limit=30)
+    heuristic = minimum_grounding_set(graph, exact=False)
+    assert exact.method == "exact"
+    assert exact.size == heuristic.size == sum(size - 1 for size in sizes)
+    assert exact.reduced_words == len(graph)
+
+
+def test_cycle_constraints_are_added_lazily_until_none_is_left():
+    graph = nx.complete_graph(6, create_using=nx.DiGraph)
+    found = minimum_grounding_set(graph, time_limit=30)
+    assert found.optimal and found.size == 5
+    assert found.rounds >= 2  # the first pool of shortest cycles did not suffice
+
+
+def test_with_no_time_for_the_exact_solver_the_heuristic_reports_a_lower_bound():
+    graph = random_dictionary(3, size=40, density=0.15)
+    found = minimum_grounding_set(graph, time_limit=0)
+    assert found.method == "heuristic" and found.rounds == 0
+    assert 0 < found.lower_bound <= found.size
+    assert breaks_every_cycle(graph, found.words)
+
+
+def test_the_same_dictionary_gives_the_same_grounding_set():
+    graph = random_dictionary(5, size=60, density=0.1)
+    first = minimum_grounding_set(graph, exact=False)
+    again = minimum_grounding_set(graph.copy(), exact=False)
+    assert first.words == again.words and first.lower_bound == again.lower_bound
+
+
+def test_induced_curriculum_of_a_cycle_broken_by_one_word():
+    graph = nx.DiGraph([("EGG", "HEN"), ("HEN", "EGG"), ("HEN", "CHICK")])
+    levels = induced_curriculum(graph, ["EGG"])
+    assert [(lv.name, lv.words) for lv in levels] == [
+        ("BG", ("EGG",)),
+        ("HG1", ("HEN",)),
+        ("HG2", ("CHICK",)),
+    ]

@@ -1,0 +1,182 @@
+"""The WordNet importer on a tiny database written in WordNet 3.0's own file format."""
+
+import json
+
+import pytest
+
+import kb
+from kb.analysis.morphy import Morphy
+from kb.analysis.wordnet import import_wordnet, lemma_name, read_wordnet, wordnet_lexicon_text
+from kb.cli import cli
+from kb.errors import UsageError
+
+from .conftest import SYNSETS, write_wordnet
+
+
+@pytest.fixture
+def imported(wordnet_dir):
+    return import_wordnet(read_wordnet(wordnet_dir))
+
+
+def definition(imported, name):
+    return next(entry.description for entry in imported.entries if entry.name == name)
+
+
+def test_a_lemma_is_defined_by_the_content_words_of_its_gloss_without_examples(imported):
+    # "a domesticated canine animal; "the dog barked all night"": the example is not definition
+    assert definition(imported, "DOG") == ("DOMESTICATED", "CANINE", "ANIMAL")
+    assert definition(imported, "DOMESTIC_DOG") == ("DOMESTICATED", "CANINE", "ANIMAL")
+
+
+def test_inflections_become_lemmas_by_exception_lists_and_suffix_rules(imported):
+    # teeth -> tooth (noun.exc), tearing -> tear, includes -> include, dogs -> dog (rules)
+    assert definition(imported, "CANINE") == (
+        "CARNIVOROUS", "ANIMAL", "TOOTH", "TEAR", "MEAT", "INCLUDE", "DOG",
+    )  # fmt: skip
+    # minced -> mince, eaten -> eat (verb.exc); "hot dog" is the lemma hot_dog
+    assert definition(imported, "SAUSAGE") == ("MINCE", "MEAT", "CASING", "OFTEN", "EAT", "HOT_DOG")
+
+
+def test_a_collocation_needs_its_whole_run_of_words(imported):
+    # "a hot sausage served in a bun": hot_sausage is no lemma, so HOT and SAUSAGE stay apart
+    assert definition(imported, "HOT_DOG") == ("HOT", "SAUSAGE", "SERVE", "BUN")
+
+
+def test_lemmas_with_the_same_name_are_merged_and_counted(imported):
+    assert definition(imported, "ADD_ON") == ("THING", "ADD", "EXTRA", "PART")
+    assert imported.counts.merged_lemmas == 1
+    assert "another" in dict(imported.counts.unknown_examples)
+
+
+def test_a_lemma_that_cannot_be_a_name_is_dropped_and_counted(imported):
+    assert imported.counts.unnamed_lemmas == 1
+    assert imported.counts.unnamed_examples == [".22"]
+    assert all(entry.name != "22" for entry in imported.entries)
+
+
+def test_self_references_are_removed_and_an_empty_definition_makes_a_primitive(imported):
+    # FOOD's only gloss is "food"; MAKE (verb "make", noun "a brand of thing") keeps the noun's
+    assert definition(imported, "FOOD") == ()
+    assert definition(imported, "MAKE") == ("BRAND", "THING")
+    primitives = {entry.name for entry in imported.entries if entry.is_primitive}
+    assert {"FOOD", "MOVE", "LIVING", "SOUND"} <= primitives
+    assert imported.counts.undefined == len(primitives)
+    assert imported.counts.self_references >= 5
+
+
+def test_every_lemma_is_accounted_for(imported):
+    counts = imported.counts
+    lemmas = {lemma for _, names, _ in SYNSETS for lemma in names}
+    assert counts.lemmas == len(lemmas)
+    assert counts.words == counts.lemmas - counts.unnamed_lemmas - counts.merged_lemmas
+    assert counts.words == counts.defined + counts.undefined
+    assert counts.edges == sum(len(entry.description) for entry in imported.entries)
+
+
+def test_first_sense_only_uses_the_first_gloss_of_each_part_of_speech(tmp_path):
+    synsets = [
+        ("noun", ["bank"], "sloping land beside water"),
+        ("noun", ["bank"], "a financial institution"),
+        ("verb", ["bank"], "tip laterally"),
+        ("noun", ["land", "water", "institution"], "ground"),
+        ("adj", ["financial", "sloping"], "money"),
+        ("verb", ["tip"], "tilt"),
+        ("adv", ["laterally", "beside"], "sideways"),
+    ]
+    wordnet = read_wordnet(write_wordnet(tmp_path / "wn", synsets, {}))
+    first = {e.name: e.description for e in import_wordnet(wordnet, senses="first").entries}
+    every = {e.name: e.description for e in import_wordnet(wordnet, senses="all").entries}
+    assert first["BANK"] == ("SLOPING", "LAND", "BESIDE", "WATER", "TIP", "LATERALLY")
+    assert every["BANK"] == (
+        "SLOPING", "LAND", "BESIDE", "WATER", "FINANCIAL", "INSTITUTION", "TIP", "LATERALLY",
+    )  # fmt: skip
+
+
+def test_the_written_dictionary_loads_and_round_trips(imported, wordnet_dir, tmp_path):
+    path = tmp_path / "out" / "wordnet.yaml"
+    path.parent.mkdir()
+    path.write_text(wordnet_lexicon_text(imported, wordnet_dir), encoding="utf-8")
+    lexicon, graph = kb.load_dictionary([path])
+    words = {word.name: word for word in lexicon.words}
+    assert len(words) == imported.counts.words
+    for entry in imported.entries:
+        assert words[entry.name].description == entry.description
+        assert words[entry.name].gloss == entry.gloss
+    assert graph.has_edge("HOT_DOG", "SAUSAGE") and graph.has_edge("SAUSAGE", "HOT_DOG")
+
+
+def test_names_that_yaml_would_read_as_other_types_stay_words(tmp_path):
+    synsets = [
+        ("adj", ["null", "true"], "no yes"),
+        ("noun", ["no", "yes", "on"], "a null thing"),
+        ("noun", ["thing"], "something true"),
+    ]
+    imported = import_wordnet(read_wordnet(write_wordnet(tmp_path / "wn", synsets, {})))
+    path = tmp_path / "d.yaml"
+    path.write_text(wordnet_lexicon_text(imported, tmp_path), encoding="utf-8")
+    lexicon, _ = kb.load_dictionary([path])
+    words = {word.name: word.description for word in lexicon.words}
+    assert words["NO"] == ("NULL", "THING")
+    assert words["THING"] == ("TRUE",)
+    assert {"YES", "ON", "NULL", "TRUE"} <= set(words)
+
+
+def test_lemma_names_follow_the_name_rule():
+    assert lemma_name("rock_'n'_roll") == "ROCK_N_ROLL"
+    assert lemma_name("o'clock") == "O_CLOCK"
+    assert lemma_name("1st") is None
+    assert lemma_name("'hood") == "HOOD"
+
+
+def test_morphy_follows_wordnet_rules():
+    morphy = Morphy(
+        lemmas={
+            "noun": {"glass", "church", "man", "fly", "times", "time"},
+            "verb": {"try", "hope", "hop", "find", "found"},
+            "adj": {"big", "late"},
+            "adv": set(),
+        },
+        exceptions={"verb": {"found": ("find",)}, "adj": {"bigger": ("big",)}},
+    )
+    assert morphy.lemma("churches") == "church"
+    assert morphy.lemma("men") == "man"
+    assert morphy.lemma("flies") == "fly"
+    assert morphy.lemma("glass") == "glass"  # no -ss rule: "glas" is never tried
+    assert morphy.lemma("times") == "times"  # a noun lemma as it is comes first
+    assert morphy.lemma("tries") == "try"  # ("tried" is left to verb.exc)
+    assert morphy.lemma("hoping") == "hope"
+    assert morphy.lemma("found") == "found"  # the form itself before the exception's base
+    assert morphy.lemma("bigger") == "big"
+    assert morphy.lemma("later") == "late"
+    assert morphy.lemma("xyzzy") is None
+
+
+def test_a_missing_database_says_how_to_install_it(tmp_path):
+    with pytest.raises(UsageError, match="apt-get install wordnet-base"):
+        read_wordnet(tmp_path)
+
+
+def test_kb_import_wordnet_then_analyze(runner, wordnet_dir, tmp_path):
+    out = tmp_path / "dictionary"
+    result = runner.invoke(
+        cli, ["import", "wordnet", "--wordnet-dir", str(wordnet_dir), "--out", str(out)]
+    )
+    assert result.exit_code == 0, result.output
+    assert f"wrote {out / 'wordnet.yaml'}" in result.output
+    result = runner.invoke(cli, ["analyze", "--dictionary", str(out), "--format", "json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    # the two-word cycles of the fixture each need one grounded word
+    kernel = set(data["kernel"]["words"])
+    for pair in (("DOG", "CANINE"), ("ANIMAL", "ORGANISM"), ("SAUSAGE", "HOT_DOG")):
+        assert set(pair) <= kernel
+        assert len(set(pair) & set(data["grounding_set"]["words"])) == 1
+    assert data["grounding_set"]["optimal"] is True
+
+
+def test_kb_import_without_the_database_is_a_usage_error(runner, tmp_path):
+    result = runner.invoke(
+        cli, ["import", "wordnet", "--wordnet-dir", str(tmp_path), "--out", str(tmp_path / "o")]
+    )
+    assert result.exit_code == 2
+    assert "apt-get install wordnet-base" in result.output
