@@ -23,12 +23,14 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections import Counter
 from collections.abc import Iterable
 from dataclasses import dataclass
 
 import networkx as nx
 
-from kb.analysis.grounding_set import DEFAULT_TIME_LIMIT, GroundingSet, minimum_grounding_set
+from kb.analysis.grounding_set import DEFAULT_TIME_LIMIT, GroundingSet, grounding_set_of
+from kb.analysis.reduction import component_labels
 from kb.knowledge import Level
 
 
@@ -82,106 +84,147 @@ def analyze_dictionary(
     >>> found.grounding_set.words, [level.words for level in found.curriculum]
     (('HEN',), [('HEN',), ('EGG', 'CHICK'), ('FARM',)])
     """
-    order = {name: i for i, name in enumerate(graph)}
-    ordered = order.__getitem__
     seconds: dict[str, float] = {}
     clock = time.monotonic()
-    undefined = [name for name in graph if graph.in_degree(name) == 0]
-    kernel = _kernel(graph)
+    words = _Indexed(graph)
+    undefined = [v for v in range(len(words)) if not words.pred[v]]
+    kernel = _kernel(words)
     seconds["kernel"] = time.monotonic() - clock
 
     clock = time.monotonic()
-    kernel_graph = nx.DiGraph()
-    kernel_graph.add_nodes_from(word for word in graph if word in kernel)
-    kernel_graph.add_edges_from((u, v) for u, v in graph.edges if u in kernel and v in kernel)
-    components = list(nx.strongly_connected_components(kernel_graph))
-    core, core_components = _core(kernel_graph, undefined)
-    satellites = kernel - core
-    satellite_components = sum(1 for c in components if not c & core)
+    in_kernel = set(kernel)
+    kernel_edges = [(u, w) for u in kernel for w in words.succ[u] if w in in_kernel]
+    labels = component_labels(len(words), kernel_edges)
+    sizes = Counter(labels[v] for v in kernel)
+    core, core_components = _core(words, kernel, kernel_edges, undefined)
+    satellites = [v for v in kernel if v not in core]
+    satellite_components = len({labels[v] for v in satellites})
     seconds["core"] = time.monotonic() - clock
 
     clock = time.monotonic()
-    feedback = minimum_grounding_set(kernel_graph, time_limit=time_limit, exact=exact)
-    grounded = sorted(set(undefined) | set(feedback.words), key=ordered)
-    extra = len(grounded) - feedback.size
+    position = {v: i for i, v in enumerate(kernel)}
+    feedback = grounding_set_of(
+        [words.names[v] for v in kernel],
+        ((position[u], position[w]) for u, w in kernel_edges),
+        time_limit=time_limit,
+        exact=exact,
+    )
+    grounded = sorted({*undefined, *(words.index[name] for name in feedback.words)})
     grounding_set = dataclasses.replace(
         feedback,
-        words=tuple(grounded),
-        lower_bound=feedback.lower_bound + extra,
+        words=words.named(grounded),
+        lower_bound=feedback.lower_bound + len(undefined),
         seconds=time.monotonic() - clock,
     )
     seconds["grounding_set"] = grounding_set.seconds
 
     clock = time.monotonic()
-    curriculum = induced_curriculum(graph, grounded)
+    curriculum = _curriculum(words, grounded)
     seconds["curriculum"] = time.monotonic() - clock
     return DictionaryAnalysis(
         name=name,
-        words=tuple(graph),
+        words=tuple(words.names),
         definitions=graph.number_of_edges(),
-        undefined=tuple(undefined),
-        kernel=tuple(sorted(kernel, key=ordered)),
-        core=tuple(sorted(core, key=ordered)),
+        undefined=words.named(undefined),
+        kernel=words.named(kernel),
+        core=words.named(sorted(core)),
         core_components=core_components,
-        satellites=tuple(sorted(satellites, key=ordered)),
+        satellites=words.named(satellites),
         satellite_components=satellite_components,
-        component_sizes=tuple(sorted((len(c) for c in components), reverse=True)),
+        component_sizes=tuple(sorted(sizes.values(), reverse=True)),
         grounding_set=grounding_set,
         curriculum=curriculum,
         seconds=seconds,
     )
 
 
-def _kernel(graph: nx.DiGraph) -> set[str]:
-    """Repeatedly remove the words that define no remaining word; what is left."""
-    defines = dict(graph.out_degree())
-    idle = [word for word, count in defines.items() if count == 0]
+class _Indexed:
+    """The graph on integers (declaration order): each word's defined words and definers."""
+
+    def __init__(self, graph: nx.DiGraph) -> None:
+        self.names = list(graph)
+        self.index = {name: i for i, name in enumerate(self.names)}
+        index = self.index
+        self.succ = [[index[w] for w in graph.successors(name)] for name in self.names]
+        self.pred = [[index[u] for u in graph.predecessors(name)] for name in self.names]
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+    def named(self, nodes: Iterable[int]) -> tuple[str, ...]:
+        return tuple(self.names[v] for v in nodes)
+
+
+def _kernel(words: _Indexed) -> list[int]:
+    """Repeatedly remove the words that define no remaining word; what is left, in order."""
+    defines = [len(succ) for succ in words.succ]
+    idle = [v for v, count in enumerate(defines) if count == 0]
     removed = set(idle)
     while idle:
-        for definer in graph.predecessors(idle.pop()):
+        for definer in words.pred[idle.pop()]:
             defines[definer] -= 1
             if defines[definer] == 0:
                 removed.add(definer)
                 idle.append(definer)
-    return set(graph) - removed
+    return [v for v in range(len(words)) if v not in removed]
 
 
-def _core(kernel_graph: nx.DiGraph, undefined: Iterable[str]) -> tuple[set[str], int]:
+def _core(
+    words: _Indexed, kernel: list[int], edges: list[tuple[int, int]], undefined: list[int]
+) -> tuple[set[int], int]:
     """The union of the components nothing else feeds, once the words without a definition and
     those they alone define are set aside; and how many components that is."""
-    outside = set(undefined) & set(kernel_graph)
-    pending = dict(kernel_graph.in_degree())
+    in_kernel = set(kernel)
+    pending = {v: sum(1 for u in words.pred[v] if u in in_kernel) for v in kernel}
+    outside = {v for v in undefined if v in in_kernel}
     frontier = list(outside)
     while frontier:
-        word = frontier.pop()
-        for defined in kernel_graph.successors(word):
-            if defined in outside:
-                continue
-            pending[defined] -= 1
-            if pending[defined] == 0:
-                outside.add(defined)
-                frontier.append(defined)
-    rest = kernel_graph.subgraph(set(kernel_graph) - outside)
-    condensation = nx.condensation(rest)
-    sources = [c for c in condensation if condensation.in_degree(c) == 0]
-    members = condensation.graph["mapping"]
-    chosen = set(sources)
-    core = {word for word, component in members.items() if component in chosen}
-    return core, len(sources)
+        for defined in words.succ[frontier.pop()]:
+            if defined in pending and defined not in outside:
+                pending[defined] -= 1
+                if pending[defined] == 0:
+                    outside.add(defined)
+                    frontier.append(defined)
+    rest = [(u, w) for u, w in edges if u not in outside and w not in outside]
+    labels = component_labels(len(words), rest)
+    fed = {labels[w] for u, w in rest if labels[u] != labels[w]}
+    core = {v for v in kernel if v not in outside and labels[v] not in fed}
+    return core, len({labels[v] for v in core})
+
+
+def _curriculum(words: _Indexed, grounded: Iterable[int]) -> tuple[Level, ...]:
+    """Kahn's algorithm level by level from the grounded words."""
+    base = set(grounded)
+    pending = [0 if v in base else len(words.pred[v]) for v in range(len(words))]
+    level = [0] * len(words)
+    frontier = sorted(base)
+    depth = 0
+    while frontier:
+        depth += 1
+        following = []
+        for u in frontier:
+            for w in words.succ[u]:
+                if w in base:
+                    continue
+                pending[w] -= 1
+                if pending[w] == 0:
+                    level[w] = depth
+                    following.append(w)
+        frontier = following
+    if any(pending):
+        raise ValueError("the grounded words leave a cycle or a word without a definition")
+    members: list[list[str]] = [[] for _ in range(max(level, default=0) + 1)]
+    for v, at in enumerate(level):
+        members[at].append(words.names[v])
+    return tuple(Level(index, tuple(names)) for index, names in enumerate(members) if names)
 
 
 def induced_curriculum(graph: nx.DiGraph, grounded: Iterable[str]) -> tuple[Level, ...]:
     """Levels once ``grounded`` words are grounded directly: they are level 0, and every other
     word is one above the highest level of its definition's words.
 
-    ``grounded`` must contain a word of every cycle and every word without a definition.
+    Raises ``ValueError`` unless ``grounded`` holds a word of every cycle and every word
+    without a definition.
     """
-    order = {name: i for i, name in enumerate(graph)}
-    base = set(grounded)
-    cut = nx.DiGraph()
-    cut.add_nodes_from(graph)
-    cut.add_edges_from((u, v) for u, v in graph.edges if v not in base)
-    return tuple(
-        Level(index, tuple(sorted(generation, key=order.__getitem__)))
-        for index, generation in enumerate(nx.topological_generations(cut))
-    )
+    words = _Indexed(graph)
+    return _curriculum(words, (words.index[name] for name in grounded))

@@ -87,10 +87,22 @@ def minimum_grounding_set(
     >>> found.words, found.lower_bound, found.method
     (('HEN',), 1, 'reduction')
     """
-    start = time.monotonic()
     names = list(graph)
     index = {name: i for i, name in enumerate(names)}
-    full = ShrinkingGraph(len(names), ((index[u], index[v]) for u, v in graph.edges))
+    edges = ((index[u], index[v]) for u, v in graph.edges)
+    return grounding_set_of(names, edges, time_limit=time_limit, exact=exact)
+
+
+def grounding_set_of(
+    names: Sequence[str],
+    edges: Iterable[tuple[int, int]],
+    *,
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    exact: bool = True,
+) -> GroundingSet:
+    """``minimum_grounding_set`` of the graph on ``names`` whose edges join their indices."""
+    start = time.monotonic()
+    full = ShrinkingGraph(len(names), edges)
     reduced = full.copy()
     taken = reduced.reduce_fully()
     reduced_words, reduced_edges = len(reduced), reduced.edges()

@@ -11,7 +11,7 @@ again.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 import numpy as np
 
@@ -104,19 +104,11 @@ class ShrinkingGraph:
         return bool(cut)
 
     def component_labels(self) -> dict[int, int]:
-        """The strongly connected component of each node (scipy's linear-time search)."""
-        from scipy.sparse import csr_matrix
-        from scipy.sparse.csgraph import connected_components
-
+        """The strongly connected component of each node."""
         nodes = list(self.succ)
         index = {v: i for i, v in enumerate(nodes)}
-        rows = np.fromiter((index[u] for u in nodes for _ in self.succ[u]), dtype=np.int64)
-        cols = np.fromiter((index[w] for u in nodes for w in self.succ[u]), dtype=np.int64)
-        matrix = csr_matrix(
-            (np.ones(len(rows), dtype=np.int8), (rows, cols)), shape=(len(nodes), len(nodes))
-        )
-        _, labels = connected_components(matrix, directed=True, connection="strong")
-        return dict(zip(nodes, labels.tolist(), strict=True))
+        edges = [(index[u], index[w]) for u in nodes for w in self.succ[u]]
+        return dict(zip(nodes, component_labels(len(nodes), edges), strict=True))
 
     def reduce_fully(self) -> list[int]:
         """The rules and the component split in turn, until neither changes anything."""
@@ -124,3 +116,20 @@ class ShrinkingGraph:
         while self.succ and self.split_components():
             taken += self.reduce()
         return taken
+
+
+def component_labels(size: int, edges: Sequence[tuple[int, int]]) -> list[int]:
+    """The strongly connected component of each of ``size`` nodes (scipy's linear-time search).
+
+    >>> labels = component_labels(3, [(0, 1), (1, 0), (1, 2)])
+    >>> labels[0] == labels[1] != labels[2]
+    True
+    """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    pairs = np.array(edges, dtype=np.int64).reshape(-1, 2)
+    matrix = csr_matrix(
+        (np.ones(len(pairs), dtype=np.int8), (pairs[:, 0], pairs[:, 1])), shape=(size, size)
+    )
+    return connected_components(matrix, directed=True, connection="strong")[1].tolist()
