@@ -10,7 +10,8 @@ between them). Measured, with ``torch.set_num_threads(1)`` and numba's single-th
 - the naive loop: ``nn.Sequential`` (Linear, Sigmoid, Linear, Sigmoid) in float64,
   ``optim.SGD(lr=0.2, momentum=0.9)``, one ``backward()`` per pattern, the same curriculum;
 - ``net.train`` for 1, 10, 100 and 1000 seeds of that curriculum (issue 3 targets: one run
-  under 1 s; 100 seeds under 5 s, aim 2 s, at least 100x the naive loop's throughput);
+  under 1 s; 100 seeds under 5 s, aim 2 s, at least 100x the naive loop's throughput), beside
+  the same update batched over seeds in numpy array operations (what numba replaced);
 - ``net.train`` on lexicons of 14, 1,000 and 10,000 words (8 primitives, the rest defined
   words over two higher levels), one seed: the cost of an iteration should not grow with the
   vocabulary. Timed without and with the RMSE curves, whose probes cover every pattern
@@ -93,6 +94,33 @@ def ours(base: kb.KnowledgeBase, config: net.TrainingConfig, n_seeds: int, repea
     return best
 
 
+def numpy_batched_us(n_seeds: int, config: net.TrainingConfig, iterations: int = 3000) -> float:
+    """µs an iteration of the same update batched over seeds in numpy array operations (the
+    engine numba replaced): BG of the paper's 14 x 8 x 8 network, dense momentum."""
+    rng = np.random.default_rng(0)
+    n, h, p, v = n_seeds, config.hidden, 8, 14
+    weights = [rng.uniform(-0.5, 0.5, shape) for shape in ((n, h, v), (n, h), (n, p, h), (n, p))]
+    velocities = [np.zeros_like(w) for w in weights]
+    targets, nets = np.eye(p), np.arange(n)
+    words = rng.integers(0, p, (iterations, n))
+    lr, momentum = config.learning_rate, config.momentum
+    started = time.perf_counter()
+    for word in words:
+        w1, b1, w2, b2 = weights
+        hidden = 1.0 / (1.0 + np.exp(-(w1[nets, :, word] + b1)))
+        output = 1.0 / (1.0 + np.exp(-(np.einsum("nph,nh->np", w2, hidden) + b2)))
+        delta_out = (output - targets[word]) * output * (1.0 - output)
+        delta_hidden = np.einsum("nph,np->nh", w2, delta_out) * hidden * (1.0 - hidden)
+        grad_w1 = np.zeros_like(w1)
+        grad_w1[nets, :, word] = delta_hidden
+        grads = (grad_w1, delta_hidden, delta_out[:, :, None] * hidden[:, None, :], delta_out)
+        for weight, velocity, grad in zip(weights, velocities, grads, strict=True):
+            velocity *= momentum
+            velocity += grad
+            weight -= lr * velocity
+    return 1e6 * (time.perf_counter() - started) / iterations
+
+
 def synthetic_lexicon(n_words: int, seed: int = 0) -> kb.KnowledgeBase:
     """The paper's 8 primitives and ``n_words - 8`` defined words: half at HG1 (2-3
     primitives), half at HG2 (an HG1 word and 1-2 primitives)."""
@@ -145,7 +173,15 @@ def main() -> None:
     for n in map(int, args.seeds.split(",")):
         seconds = ours(paper, config, n, args.repeat if n <= 100 else 1)
         naive_same = naive_us * 1e-6 * steps * n
-        rows.append({"seeds": n, "seconds": seconds, "naive_seconds_extrapolated": naive_same})
+        numpy_us = numpy_batched_us(n, config)
+        rows.append(
+            {
+                "seeds": n,
+                "seconds": seconds,
+                "naive_seconds_extrapolated": naive_same,
+                "numpy_batched_us_per_iteration": numpy_us,
+            }
+        )
         table.append(
             [
                 str(n),
@@ -154,12 +190,14 @@ def main() -> None:
                 f"{1e6 * seconds / steps / n:.3f}",
                 f"{naive_same:,.0f}",
                 f"{naive_same / seconds:,.0f}x",
+                f"{numpy_us:.0f} µs, {numpy_us * steps / 1e6:.1f} s",
             ]
         )
     figures["seeds"] = rows
     print("\n## Seeds: the paper's curriculum (3 x 30,000 iterations)\n")
     header = ["seeds", "seconds", "µs an iteration", "µs a network-iteration"]
-    print(markdown([*header, "naive loop, same work: s", "speed-up"], table))
+    header += ["naive loop, same work: s", "speed-up", "numpy batched: an iteration, a curriculum"]
+    print(markdown(header, table))
 
     rows, table = [], []
     quiet = config.model_copy(update={"record_every": config.iterations})

@@ -54,9 +54,17 @@ def _overrides(settings: dict[str, Any]) -> dict[str, Any]:
     return {name: value for name, value in settings.items() if value is not None}
 
 
-seeds_option = click.option(
-    "--seeds", "n_seeds", type=click.IntRange(min=1), help="How many seeds (networks) to train."
-)
+def seeds_option(default: int) -> Callable[[F], F]:
+    return click.option(
+        "--seeds",
+        "n_seeds",
+        type=click.IntRange(min=1),
+        default=default,
+        show_default=True,
+        help="How many seeds (networks) to train.",
+    )
+
+
 first_seed_option = click.option(
     "--first-seed",
     type=click.IntRange(min=0),
@@ -72,7 +80,7 @@ quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress bar
 
 @click.command()
 @paths_argument
-@seeds_option
+@seeds_option(1)
 @first_seed_option
 @click.option(
     "--config",
@@ -91,7 +99,7 @@ quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress bar
 @config_options
 def train(
     paths: tuple[Path, ...],
-    n_seeds: int | None,
+    n_seeds: int,
     first_seed: int,
     config_file: Path | None,
     out: Path | None,
@@ -109,7 +117,7 @@ def train(
     config = net.load_config(config_file, _overrides(settings))
     out = out or Path("runs") / (base.lexicon.name or "lexicon")
     check_output_directory(out, overwrite=force)
-    seeds = range(first_seed, first_seed + (n_seeds or 1))
+    seeds = range(first_seed, first_seed + n_seeds)
     with _progress(len(base.levels) * config.iterations, len(seeds), quiet) as progress:
         started = time.perf_counter()
         run = net.train(base, config, seeds, progress)
@@ -176,7 +184,7 @@ def activate(
 
 
 @click.command()
-@seeds_option
+@seeds_option(30)
 @first_seed_option
 @click.option(
     "--out",
@@ -196,7 +204,7 @@ def activate(
 @format_option("text", "json")
 @quiet_option
 def replicate(
-    n_seeds: int | None,
+    n_seeds: int,
     first_seed: int,
     out: Path,
     presentation: str,
@@ -212,7 +220,7 @@ def replicate(
     replication.md, and checkpoints under published/ and rehearsal/.
     """
     base = kb.load()
-    seeds = range(first_seed, first_seed + (n_seeds or 30))
+    seeds = range(first_seed, first_seed + n_seeds)
     setups = {
         "published": net.TrainingConfig(presentation=presentation),
         "rehearsal": net.TrainingConfig(presentation=presentation, rehearse=True),
