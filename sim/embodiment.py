@@ -86,7 +86,6 @@ class Embodiment(ABC):
         self.kinematics = self._kinematics()
         self.kinematics.add_obstacles(world.scene)
         self.face = self._face()
-        self.hand_points = self._hand_hull()
         self.apply()
 
     # What each embodiment provides.
@@ -206,24 +205,31 @@ class Embodiment(ABC):
             for link in self.hand_links()
         )
 
-    def extent(self, orientation: np.ndarray, axis: np.ndarray) -> float:
+    def extent(
+        self, orientation: np.ndarray, axis: np.ndarray, below: float | None = None
+    ) -> float:
         """How far the hand reaches from the tool frame along world ``axis`` (a unit vector)
-        when held at ``orientation``: the support of its collision hull."""
+        when held at ``orientation``: the support of its collision hulls, the fingers as they
+        are now. With ``below``, only the part of the hand at most that high above the tool
+        frame counts (what meets an object of that height)."""
         rotation = np.array(self.client.getMatrixFromQuaternion(orientation)).reshape(3, 3)
-        return float((self.hand_points @ rotation.T @ axis).max())
+        points = self._hand_hull() @ rotation.T
+        if below is not None:
+            points = points[points[:, 2] <= below]
+        return float((points @ axis).max())
 
     def _hand_hull(self) -> np.ndarray:
-        """The vertices of the hand links' collision hulls, in the tool frame, as now posed."""
+        """The vertices of the hand links' collision hulls in the tool frame."""
         tool_position, tool_orientation = self.tool_pose()
-        inverse = self.client.invertTransform(tool_position.tolist(), tool_orientation.tolist())
+        to_tool = _matrix(self.client, tool_orientation).T
         points = []
         for link in self.hand_links():
             state = self.client.getLinkState(self.body, link, computeForwardKinematics=True)
-            for vertex in self.client.getMeshData(self.body, link)[1]:
-                world = self.client.multiplyTransforms(state[4], state[5], vertex, (0, 0, 0, 1))
-                local = self.client.multiplyTransforms(*inverse, world[0], (0, 0, 0, 1))
-                points.append(local[0])
-        return np.array(points)
+            # getMeshData gives the vertices in the link's centre-of-mass frame.
+            vertices = np.array(self.client.getMeshData(self.body, link)[1])
+            world = vertices @ _matrix(self.client, state[1]).T + np.array(state[0])
+            points.append((world - tool_position) @ to_tool.T)
+        return np.vstack(points)
 
     def _blocked(self, positions: np.ndarray, approach: bool) -> str:
         """Why the arm at ``positions`` would be in the way (empty if it would not): the arm
@@ -286,3 +292,7 @@ class Embodiment(ABC):
                 )
             )
         return moves
+
+
+def _matrix(client: Any, quaternion: Sequence[float]) -> np.ndarray:
+    return np.array(client.getMatrixFromQuaternion(quaternion)).reshape(3, 3)

@@ -143,7 +143,7 @@ class Panda(Embodiment):
 
     def grasp_descent(self, half: float) -> tuple[float, Callable[[], bool] | None]:
         # The fingertips go down around the object to below its middle; no early stop.
-        return min(half + 0.01, 2 * half - 0.01), None
+        return min(2 * half - 0.01, 0.025), None
 
     def _fingers_to(self, description: str, opening: float) -> list[Motion]:
         current = self.targets[self.fingers]

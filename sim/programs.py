@@ -122,6 +122,11 @@ def _displace(body: Embodiment, sign: float, name: str) -> Program:
     if world.object is None:
         return _no_object(name)
     before = world.distance_from(body.origin)
+    if not body.holding():
+        # A closed hand sweeps: the object could slip between open fingers.
+        failure = yield from _perform(body.close_hand())
+        if failure:
+            return Outcome(False, f"{name}: {failure}")
     try:
         moves = (_slide_held if body.holding() else _sweep)(body, sign, name)
     except Unreachable as error:
@@ -157,8 +162,10 @@ def _sweep(body: Embodiment, sign: float, name: str) -> list[JointMove]:
     table = world.scene.table.height
 
     def steps(orientation: np.ndarray) -> list[Step]:
-        lead = body.extent(orientation, sign * radial)
-        low = table + body.extent(orientation, -UP) + TABLE_MARGIN
+        bottom = body.extent(orientation, -UP)
+        # What meets the object is the part of the hand below the object's top.
+        lead = body.extent(orientation, sign * radial, below=2 * half - bottom - TABLE_MARGIN)
+        low = table + bottom + TABLE_MARGIN
         high = table + 2 * half + body.extent(orientation, -UP) + CLEARANCE
         contact = centre - sign * radial * (half + lead)
         start = np.array([*(contact - sign * radial * GAP)[:2], low])
