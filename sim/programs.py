@@ -235,7 +235,16 @@ def grasp(body: Embodiment) -> Program:
 
 
 def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
-    """Open the hand, reach above the object, descend until touching it, close the hand."""
+    """Raise the hand clear, open it, reach above the object, descend until touching it (or
+    around it), close the hand."""
+    try:
+        clear = body.plan([_raise(body)])
+    except Unreachable as error:
+        return str(error)
+    # Opening only once clear of the object: opening fingers beside it would push it away.
+    failure = yield from _perform([*clear, *body.open_hand()])
+    if failure:
+        return failure
     world = body.world
     centre = world.object_position()
     _, direction = _radial(body)
@@ -255,9 +264,6 @@ def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
             ),
         ]
 
-    failure = yield from _perform(body.open_hand())
-    if failure:
-        return failure
     try:
         moves = _try_orientations(body, "grasp", direction, steps)
     except Unreachable as error:
