@@ -5,7 +5,14 @@ import numpy as np
 import pytest
 
 import kb
-from sim import MOTOR_PROGRAM_NAMES, Scene, SceneObject, simulate
+from sim import (
+    MOTOR_PROGRAM_NAMES,
+    ROBOTS,
+    Scene,
+    SceneObject,
+    UnknownMotorProgramError,
+    simulate,
+)
 
 SEEDS = (0, 1, 2, 3, 4)
 WORDS = kb.load().names  # the paper's 14 words
@@ -22,10 +29,11 @@ def test_each_program_achieves_its_outcome_from_home(program):
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("robot", ROBOTS)
 @pytest.mark.parametrize("seed", SEEDS)
 @pytest.mark.parametrize("program", MOTOR_PROGRAM_NAMES)
-def test_each_program_achieves_its_outcome_for_five_seeds(program, seed):
-    episode = simulate([program], seed=seed)
+def test_each_program_achieves_its_outcome_for_five_seeds(program, seed, robot):
+    episode = simulate([program], seed=seed, robot=robot)
     assert episode.achieved, _failures(episode)
 
 
@@ -37,10 +45,18 @@ def test_every_word_of_the_paper_runs_with_every_outcome_achieved(word, word_pla
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", SEEDS[1:])
+@pytest.mark.parametrize("robot", ROBOTS)
+@pytest.mark.parametrize("seed", SEEDS)
 @pytest.mark.parametrize("word", WORDS)
-def test_every_word_runs_for_more_seeds(word, seed, word_plans):
-    episode = simulate(word_plans[word], seed=seed)
+def test_every_word_runs_for_five_seeds_on_both_robots(word, seed, robot, word_plans):
+    episode = simulate(word_plans[word], seed=seed, robot=robot)
+    assert episode.achieved, _failures(episode)
+
+
+@pytest.mark.parametrize("word", ["GIVE", "RECEIVE", "PICK"])
+def test_the_panda_grasps_by_friction_and_carries_the_object(word, word_plans):
+    episode = simulate(word_plans[word], seed=1, robot="panda")
+    assert episode.robot == "panda"
     assert episode.achieved, _failures(episode)
 
 
@@ -98,3 +114,8 @@ def test_the_same_seed_gives_the_same_episode_bit_for_bit():
 
 def test_another_seed_puts_the_object_elsewhere():
     assert simulate([], seed=1).object_start != simulate([], seed=2).object_start
+
+
+def test_a_plan_naming_an_unknown_program_is_refused_before_anything_runs():
+    with pytest.raises(UnknownMotorProgramError, match="'dance'"):
+        simulate(["smile", "dance"])
