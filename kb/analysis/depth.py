@@ -22,10 +22,13 @@ class WordDepth:
     word: str
     level: int
     """Grounding depth: 0 for a primitive (BG), k for HGk."""
-    primitives: tuple[str, ...]
-    """The distinct primitives it is grounded in, in order of first appearance (its target)."""
-    multiset: Mapping[str, int]
-    """How many times each primitive occurs in its flat expansion."""
+    distinct_primitives: int
+    """How many different primitives it is grounded in (the active units of its target)."""
+    primitives: tuple[str, ...] | None
+    """Those primitives in order of first appearance; None when there are more than the
+    analysis's ``primitives_limit``."""
+    multiset: Mapping[str, int] | None
+    """How many times each primitive occurs in its flat expansion (None as above)."""
     expansion_size: int
     """Primitives in the flat expansion, repeats kept (what the robot runs)."""
     tree_size: int
@@ -81,8 +84,19 @@ class LexiconAnalysis:
     are identical, so it cannot tell them apart."""
 
 
-def analyze_lexicon(base: KnowledgeBase) -> LexiconAnalysis:
+DEFAULT_PRIMITIVES_LIMIT = 64
+"""Most primitives a word's set and multiset list (a dictionary grounded in thousands of
+primitives would otherwise need gigabytes); the counts are always exact."""
+DEPENDENTS_CHUNK = 1 << 14
+"""Words whose dependents are counted in one pass (bounds the memory of the bit sets)."""
+
+
+def analyze_lexicon(
+    base: KnowledgeBase, *, primitives_limit: int = DEFAULT_PRIMITIVES_LIMIT
+) -> LexiconAnalysis:
     """Depth, expansion, dependents and primitive reach of every word of ``base``.
+
+    ``primitives_limit`` (0: no limit) caps the primitive sets and multisets listed per word.
 
     >>> import kb
     >>> analysis = analyze_lexicon(kb.load())
@@ -92,57 +106,83 @@ def analyze_lexicon(base: KnowledgeBase) -> LexiconAnalysis:
     >>> [(level.name, level.words) for level in analysis.levels]
     [('BG', 8), ('HG1', 3), ('HG2', 3)]
     """
-    multisets: dict[str, dict[str, int]] = {}
-    tree_sizes: dict[str, int] = {}
+    limit = primitives_limit or len(base.primitives)
+    bit = {word.name: 1 << i for i, word in enumerate(base.primitives)}
+    grounded_in: dict[str, int] = {}  # the primitive set as a bit set
+    multisets: dict[str, dict[str, int]] = {}  # only for words within the limit
+    expansion: dict[str, int] = {}
+    tree: dict[str, int] = {}
     for level in base.levels:
         for name in level.words:
             word = base[name]
             if word.is_primitive:
-                multisets[name] = {name: 1}
-                tree_sizes[name] = 1
+                grounded_in[name], multisets[name] = bit[name], {name: 1}
+                expansion[name] = tree[name] = 1
                 continue
-            counts: dict[str, int] = {}
+            mask = 0
             for used in word.description:
-                for primitive, count in multisets[used].items():
-                    counts[primitive] = counts.get(primitive, 0) + count
-            multisets[name] = counts
-            tree_sizes[name] = 1 + sum(tree_sizes[used] for used in word.description)
+                mask |= grounded_in[used]
+            grounded_in[name] = mask
+            expansion[name] = sum(expansion[used] for used in word.description)
+            tree[name] = 1 + sum(tree[used] for used in word.description)
+            if mask.bit_count() <= limit:
+                counts: dict[str, int] = {}
+                for used in word.description:
+                    for primitive, count in multisets[used].items():
+                        counts[primitive] = counts.get(primitive, 0) + count
+                multisets[name] = counts
     below = _transitive_dependents(base)
     words = tuple(
         WordDepth(
             word=word.name,
             level=base.level_of(word.name),
-            primitives=tuple(multisets[word.name]),
-            multiset=multisets[word.name],
-            expansion_size=sum(multisets[word.name].values()),
-            tree_size=tree_sizes[word.name],
+            distinct_primitives=grounded_in[word.name].bit_count(),
+            primitives=tuple(multisets[word.name]) if word.name in multisets else None,
+            multiset=multisets.get(word.name),
+            expansion_size=expansion[word.name],
+            tree_size=tree[word.name],
             fan_in=len(set(word.description)),
             dependents=base.graph.out_degree(word.name),
             transitive_dependents=below[word.name],
         )
         for word in base.words
     )
+    groups: dict[int, list[str]] = {}
+    for word in base.words:
+        groups.setdefault(grounded_in[word.name], []).append(word.name)
     return LexiconAnalysis(
         name=base.lexicon.name,
         content_hash=base.content_hash,
         words=words,
         levels=_levels(base, {w.word: w for w in words}),
         reach=_reach(base, below),
-        indistinguishable=_indistinguishable(words),
+        indistinguishable=tuple(tuple(g) for g in groups.values() if len(g) > 1),
     )
 
 
 def _transitive_dependents(base: KnowledgeBase) -> dict[str, int]:
-    """Per word, how many words lie above it; one bit set per word, merged top level down."""
-    bit = {name: 1 << i for i, name in enumerate(base.names)}
-    above: dict[str, int] = {}
-    for level in reversed(base.levels):
-        for name in level.words:
+    """Per word, how many words lie above it in the graph.
+
+    The words in curriculum order are taken a chunk at a time; in reverse order, each word's
+    bit set holds the chunk's words it grounds (directly or through others), so the memory is
+    one chunk's bits per word, whatever the size of the lexicon.
+    """
+    order = [name for level in base.levels for name in level.words]
+    place = {name: i for i, name in enumerate(order)}
+    users = [[place[u] for u in base.graph.successors(name)] for name in order]
+    counts = [0] * len(order)
+    for start in range(0, len(order), DEPENDENTS_CHUNK):
+        end = start + DEPENDENTS_CHUNK
+        reaches: dict[int, int] = {}
+        for v in range(min(end, len(order)) - 1, -1, -1):
             mask = 0
-            for user in base.graph.successors(name):
-                mask |= bit[user] | above[user]
-            above[name] = mask
-    return {name: mask.bit_count() for name, mask in above.items()}
+            for u in users[v]:
+                if u < end:
+                    mask |= reaches.get(u, 0) | (1 << (u - start) if u >= start else 0)
+            if mask:
+                reaches[v] = mask
+                counts[v] += mask.bit_count()
+    return {name: counts[i] for i, name in enumerate(order)}
 
 
 def _levels(base: KnowledgeBase, depth: dict[str, WordDepth]) -> tuple[LevelSummary, ...]:
@@ -173,10 +213,3 @@ def _reach(base: KnowledgeBase, below: dict[str, int]) -> tuple[PrimitiveReach, 
         for word in base.primitives
     ]
     return tuple(sorted(reach, key=lambda r: -r.words))
-
-
-def _indistinguishable(words: tuple[WordDepth, ...]) -> tuple[tuple[str, ...], ...]:
-    groups: dict[frozenset[str], list[str]] = {}
-    for word in words:
-        groups.setdefault(frozenset(word.primitives), []).append(word.word)
-    return tuple(tuple(group) for group in groups.values() if len(group) > 1)

@@ -4,8 +4,9 @@ definition, that is a feedback vertex set of the dictionary graph, as small as c
 The graph first shrinks by the reduction rules (``kb.analysis.reduction``). What is left goes to
 two solvers, both within one time budget:
 
-- a **greedy** heuristic: ground the word with the most definer x defined pairs, shrink again,
-  repeat; then give back a definition to every chosen word no cycle needs;
+- a **greedy** heuristic: ground the word on the most definer x defined pairs (weighted by the
+  two-word cycles it is on), shrink again, repeat; then give back a definition to every chosen
+  word no cycle needs;
 - an **exact** integer program (scipy's HiGHS ``milp``): minimise the grounded words subject to
   one constraint per cycle, "ground at least one of its words". There are far too many cycles to
   list, so it starts from a shortest cycle through each word and adds the cycles its solution
@@ -143,11 +144,14 @@ def grounding_set_of(
 
 
 def _score(graph: ShrinkingGraph, v: int) -> int:
-    return len(graph.pred[v]) * len(graph.succ[v])
+    """Definer x defined pairs through ``v``, weighted up by the two-word cycles it is on
+    (WordNet: 1.4% fewer words than the pairs alone, 3% fewer than in + out degree)."""
+    pred, succ = graph.pred[v], graph.succ[v]
+    return (len(pred & succ) + 1) * len(pred) * len(succ)
 
 
 def _greedy(reduced: ShrinkingGraph) -> list[int]:
-    """Ground the word on the most definer-to-defined paths, shrink, repeat; drop the redundant."""
+    """Ground the best-scoring word, shrink, repeat; then drop the redundant words."""
     graph = reduced.copy()
     chosen: list[int] = []
     heap = [(-_score(graph, v), v) for v in graph.succ]

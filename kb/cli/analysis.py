@@ -12,7 +12,12 @@ from typing import TypeVar
 
 import click
 
-from kb.analysis.depth import LexiconAnalysis, analyze_lexicon
+from kb.analysis.depth import (
+    DEFAULT_PRIMITIVES_LIMIT,
+    LexiconAnalysis,
+    WordDepth,
+    analyze_lexicon,
+)
 from kb.analysis.dictionary import DictionaryAnalysis, analyze_dictionary
 from kb.analysis.grounding_set import DEFAULT_TIME_LIMIT
 from kb.analysis.lexicon_writer import grounded_lexicon_text
@@ -74,6 +79,14 @@ class _Progress:
     help="Also draw the figures as PNG files in this directory.",
 )
 @time_limit_option
+@click.option(
+    "--primitives-limit",
+    type=click.IntRange(min=0),
+    default=DEFAULT_PRIMITIVES_LIMIT,
+    show_default=True,
+    help="List a word's primitives (set and multiset) only if it has at most this many; "
+    "0 lists all. The counts are always given.",
+)
 @quiet_option
 def analyze(
     paths: tuple[Path, ...],
@@ -81,6 +94,7 @@ def analyze(
     output_format: str,
     plots_dir: Path | None,
     time_limit: float,
+    primitives_limit: int,
     quiet: bool,
 ) -> None:
     """How deep each word's grounding goes (a lexicon), or what a dictionary must ground.
@@ -110,7 +124,9 @@ def analyze(
             _report_plots(progress.run("plots", lambda: plot_dictionary(result, plots_dir)), quiet)
         return
     base = progress.run("loading", lambda: load(paths or None, require_motors=False))
-    depth = progress.run("analysis", lambda: analyze_lexicon(base))
+    depth = progress.run(
+        "analysis", lambda: analyze_lexicon(base, primitives_limit=primitives_limit)
+    )
     if output_format == "json":
         echo_json(lexicon_json(depth))
     else:
@@ -144,10 +160,16 @@ def _report_plots(paths: list[Path], quiet: bool) -> None:
 
 def indistinguishable_warnings(analysis: LexiconAnalysis) -> list[str]:
     """One line per group of words whose targets are the same set of primitives."""
-    primitives = {w.word: w.primitives for w in analysis.words}
+    words = {w.word: w for w in analysis.words}
+
+    def primitives(word: WordDepth) -> str:
+        if word.primitives is None:
+            return f"{word.distinct_primitives} primitives"
+        return ", ".join(sorted(word.primitives))
+
     return [
         f"{', '.join(group)} are grounded in the same primitives "
-        f"({', '.join(sorted(primitives[group[0]]))}): the network cannot tell them apart"
+        f"({primitives(words[group[0]])}): the network cannot tell them apart"
         for group in analysis.indistinguishable
     ]
 
@@ -162,8 +184,9 @@ def lexicon_json(analysis: LexiconAnalysis) -> dict[str, object]:
                 "word": w.word,
                 "level": w.level,
                 "level_name": level_name(w.level),
-                "primitives": list(w.primitives),
-                "multiset": dict(w.multiset),
+                "distinct_primitives": w.distinct_primitives,
+                "primitives": None if w.primitives is None else list(w.primitives),
+                "multiset": None if w.multiset is None else dict(w.multiset),
                 "expansion_size": w.expansion_size,
                 "tree_size": w.tree_size,
                 "fan_in": w.fan_in,
@@ -193,14 +216,16 @@ def lexicon_json(analysis: LexiconAnalysis) -> dict[str, object]:
 
 
 def lexicon_text(analysis: LexiconAnalysis) -> str:
-    def multiset(counts: dict[str, int]) -> str:
-        return " ".join(f"{p}x{n}" if n > 1 else p for p, n in counts.items())
+    def grounded_in(word: WordDepth) -> str:
+        if word.multiset is None:
+            return f"({word.distinct_primitives} primitives)"
+        return " ".join(f"{p}x{n}" if n > 1 else p for p, n in word.multiset.items())
 
     rows = [
         (
             w.word,
             level_name(w.level),
-            multiset(dict(w.multiset)),
+            grounded_in(w),
             str(w.expansion_size),
             str(w.tree_size),
             str(w.fan_in),

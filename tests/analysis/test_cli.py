@@ -27,6 +27,7 @@ def test_analyze_json_has_every_figure(runner):
         "word": "KEEP",
         "level": 1,
         "level_name": "HG1",
+        "distinct_primitives": 2,
         "primitives": ["GRASP", "STOP"],
         "multiset": {"GRASP": 1, "STOP": 1},
         "expansion_size": 2,
@@ -37,6 +38,19 @@ def test_analyze_json_has_every_figure(runner):
     }
     assert [level["words"] for level in data["levels"]] == [8, 3, 3]
     assert data["reach"][0] == {"primitive": "GRASP", "words": 6, "share": 1.0}
+
+
+def test_analyze_lists_primitives_up_to_the_limit_and_counts_them_all(runner):
+    data = json.loads(
+        runner.invoke(cli, ["analyze", "--format", "json", "--primitives-limit", "2"]).output
+    )
+    words = {w["word"]: w for w in data["per_word"]}
+    assert words["KEEP"]["primitives"] == ["GRASP", "STOP"]
+    assert words["ACCEPT"]["primitives"] is None and words["ACCEPT"]["multiset"] is None
+    assert words["ACCEPT"]["distinct_primitives"] == 3
+    assert words["ACCEPT"]["expansion_size"] == 4
+    text = runner.invoke(cli, ["analyze", "--primitives-limit", "2"]).output
+    assert "(3 primitives)" in next(line for line in text.splitlines() if line.startswith("ACCEPT"))
 
 
 def test_analyze_warns_about_words_the_network_cannot_tell_apart(runner, write):

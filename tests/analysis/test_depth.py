@@ -35,6 +35,7 @@ def test_figures_match_the_expansions_and_the_graph(seed):
         depth = words[word.name]
         assert depth.level == base.level_of(word.name)
         assert depth.primitives == expansion.primitives
+        assert depth.distinct_primitives == len(expansion.primitives)
         assert dict(depth.multiset) == Counter(expansion.sequence)
         assert depth.expansion_size == len(expansion.sequence)
         assert depth.tree_size == sum(1 for _ in expansion.tree.walk())
