@@ -60,7 +60,6 @@ class Embodiment(ABC):
     """(x, y) from which the object's distance is measured (further: push; nearer: pull)."""
     max_speed: ClassVar[float] = 1.0
     """rad/s: the peak joint speed of arm moves."""
-    has_fingers: ClassVar[bool]
 
     def __init__(self, world: World) -> None:
         self.world = world
@@ -155,16 +154,6 @@ class Embodiment(ABC):
     def hand_note(self) -> str:
         """What the hand programs' outcome should add about how the hand works (may be empty)."""
         return ""
-
-    def home_tool_pose(self) -> Pose:
-        """Where the tool frame is at the home posture."""
-        return self.kinematics.tool_pose(self._home_vector())
-
-    def _home_vector(self) -> np.ndarray:
-        home = np.zeros(len(self.movable))
-        for name, value in self.home_posture().items():
-            home[self.index[name]] = value
-        return home
 
     # Shared machinery.
 

@@ -63,7 +63,6 @@ class ICub(Embodiment):
     name = "icub"
     origin = (0.0, 0.0)
     max_speed = 1.2
-    has_fingers = False
 
     def __init__(self, world: World, self_collision: bool = False) -> None:
         self.self_collision = self_collision
@@ -134,7 +133,7 @@ class ICub(Embodiment):
         return _ARM
 
     def hand_links(self) -> tuple[int, ...]:
-        return tuple(int(self.movable[self.index[name]]) for name in ("r_wrist_yaw",))
+        return (int(self.movable[self.index["r_wrist_yaw"]]),)
 
     def palm_down(self, yaw: float, tilt: float = 0.0) -> np.ndarray:
         """The palm turned down, fingers along ``yaw`` and tipped down by ``tilt`` (rad)."""

@@ -47,7 +47,6 @@ class Panda(Embodiment):
     name = "panda"
     origin = BASE
     max_speed = 1.0
-    has_fingers = True
 
     def __init__(self, world: World, self_collision: bool = False) -> None:
         self.self_collision = self_collision

@@ -17,7 +17,8 @@ from typing import Protocol
 from sim.embodiment import Embodiment
 from sim.episode import ActionRecord
 from sim.motion import Hold, Motion, MotionResult
-from sim.programs import MOTOR_PROGRAMS, Outcome, Program
+from sim.outcome import Outcome, Program
+from sim.programs import MOTOR_PROGRAMS
 from sim.world import World
 
 WAIT = "wait"

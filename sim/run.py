@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from sim.episode import Episode
-from sim.errors import UnknownMotorProgramError
+from sim.errors import SimError, UnknownMotorProgramError
 from sim.names import MOTOR_PROGRAM_NAMES
 from sim.scene import Scene
 
@@ -50,7 +50,7 @@ def simulate(
         if name not in MOTOR_PROGRAM_NAMES:
             raise UnknownMotorProgramError(name, MOTOR_PROGRAM_NAMES)
     if robot not in ROBOTS:
-        raise ValueError(f"unknown robot {robot!r}; choose from {', '.join(ROBOTS)}")
+        raise SimError(f"unknown robot {robot!r}; choose from {', '.join(ROBOTS)}")
     # Heavy imports here: importing sim (or sim.run) needs no PyBullet.
     from sim.queue import ActionQueue, Observer
     from sim.recording import Camera, FrameRecorder, RealTime, TrajectoryRecorder

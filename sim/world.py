@@ -30,7 +30,6 @@ class World:
         self, scene: Scene, object_start: tuple[float, float] | None, gui: bool = False
     ) -> None:
         self.scene = scene
-        self.gui = gui
         self.client: Any = connect(gui)
         self.steps = 0
         pybullet = import_pybullet()
