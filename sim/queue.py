@@ -16,6 +16,7 @@ from typing import Protocol
 
 from sim.embodiment import Embodiment
 from sim.episode import ActionRecord
+from sim.errors import UnknownMotorProgramError
 from sim.motion import Hold, Motion, MotionResult
 from sim.outcome import Outcome, Program
 from sim.programs import MOTOR_PROGRAMS
@@ -52,9 +53,9 @@ class ActionQueue:
         return len(self._queue)
 
     def push_action(self, name: str) -> None:
-        """Append motor program ``name``; ``KeyError`` if there is none of that name."""
+        """Append motor program ``name``; ``UnknownMotorProgramError`` if there is none."""
         if name not in MOTOR_PROGRAMS:
-            raise KeyError(name)
+            raise UnknownMotorProgramError(name, tuple(MOTOR_PROGRAMS))
         self._queue.append(_Queued(name))
 
     def push_wait(self, seconds: float) -> None:

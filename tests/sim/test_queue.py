@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from sim.errors import UnknownMotorProgramError
 from sim.icub import ICub
 from sim.queue import WAIT, ActionQueue
 from sim.scene import Scene
@@ -41,5 +42,5 @@ def test_clear_drops_what_has_not_run(queue):
 
 
 def test_an_unknown_program_is_refused(queue):
-    with pytest.raises(KeyError):
+    with pytest.raises(UnknownMotorProgramError, match="'dance'"):
         queue.push_action("dance")
