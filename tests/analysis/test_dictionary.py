@@ -126,26 +126,45 @@ def test_the_heuristic_is_a_grounding_set_above_its_lower_bound(seed):
     assert heuristic.lower_bound <= minimum <= heuristic.size
 
 
-@pytest.mark.parametrize("sizes", [(3,), (4,), (5,), (3, 4), (3, 3, 6)])
-def test_exact_and_heuristic_agree_on_complete_dictionaries(sizes):
-    # Every word defines every other one in each group: no reduction rule applies, and every
-    # grounding set leaves one word per group ungrounded, which is what the greedy finds.
+def circulant(size: int, steps: tuple[int, ...]) -> nx.DiGraph:
+    """Word i defines words i + step (mod size): every word has the same two or three
+    neighbours each way, no two words define each other, and no reduction rule applies."""
     graph = nx.DiGraph()
-    for group, size in enumerate(sizes):
-        words = [f"G{group}_{i}" for i in range(size)]
-        graph.add_edges_from((u, v) for u in words for v in words if u != v)
+    graph.add_edges_from((f"W{i}", f"W{(i + s) % size}") for i in range(size) for s in steps)
+    return graph
+
+
+@pytest.mark.parametrize("steps", [(1, 2), (1, 3), (1, 2, 3)])
+@pytest.mark.parametrize("size", [7, 8, 11, 13])
+def test_exact_and_heuristic_agree_where_the_greedy_is_optimal(size, steps):
+    # Every cycle winds round the circle, so grounding max(steps) consecutive words is a
+    # minimum: the greedy's first word leaves its neighbours to the rules, which finish it.
+    graph = circulant(size, steps)
     exact = minimum_grounding_set(graph, time_limit=30)
     heuristic = minimum_grounding_set(graph, exact=False)
+    assert exact.reduced_words == size  # both solvers had the whole graph to work on
     assert exact.method == "exact"
-    assert exact.size == heuristic.size == sum(size - 1 for size in sizes)
-    assert exact.reduced_words == len(graph)
+    assert exact.size == heuristic.size == brute_force_minimum(graph) == max(steps)
 
 
 def test_cycle_constraints_are_added_lazily_until_none_is_left():
-    graph = nx.complete_graph(6, create_using=nx.DiGraph)
-    found = minimum_grounding_set(graph, time_limit=30)
-    assert found.optimal and found.size == 5
-    assert found.rounds >= 2  # the first pool of shortest cycles did not suffice
+    rounds = []
+    for size in range(7, 15):
+        found = minimum_grounding_set(circulant(size, (1, 3)), time_limit=30)
+        assert found.optimal and found.size == 3
+        rounds.append(found.rounds)
+    assert max(rounds) >= 2  # some first pools of shortest cycles were not enough
+
+
+def test_the_clique_and_edge_rules_solve_complete_dictionaries():
+    # Every word defines every other one in each group: all but one per group must be grounded.
+    graph = nx.DiGraph()
+    for group, size in enumerate((3, 4, 6)):
+        words = [f"G{group}_{i}" for i in range(size)]
+        graph.add_edges_from((u, v) for u in words for v in words if u != v)
+    graph.add_edge("G0_0", "G1_0")
+    found = minimum_grounding_set(graph)
+    assert found.method == "reduction" and found.size == 2 + 3 + 5
 
 
 def test_with_no_time_for_the_exact_solver_the_heuristic_reports_a_lower_bound():
