@@ -17,6 +17,9 @@ from sim.physics import connect, native_output_silenced
 from sim.scene import Scene
 from sim.world import build_object, build_table
 
+STALL = 3
+"""Rounds without progress after which the solver gives up on a target."""
+
 Pose = tuple[np.ndarray, np.ndarray]
 """A position (x, y, z) and an orientation quaternion (x, y, z, w), in the world frame."""
 
@@ -101,16 +104,18 @@ class Kinematics:
         """(link, obstacle) pairs closer than ``margin`` (m) with the joints at ``positions``,
         for the given links of the robot."""
         self._set(positions)
+        wanted = set(links)
         found = set()
         for name, obstacle in self.obstacles.items():
-            for link in links:
-                if self.client.getClosestPoints(self.body, obstacle, margin, linkIndexA=link):
-                    found.add((link, name))
+            for point in self.client.getClosestPoints(self.body, obstacle, margin):
+                if point[3] in wanted:
+                    found.add((point[3], name))
         return found
 
     def _set(self, positions: np.ndarray) -> None:
-        for joint, value in zip(self.movable, positions, strict=True):
-            self.client.resetJointState(self.body, joint, float(value))
+        self.client.resetJointStatesMultiDof(
+            self.body, self.movable, [[float(value)] for value in positions]
+        )
 
     def tool_pose(self, positions: np.ndarray) -> Pose:
         """Where the tool frame is when the joints are at ``positions``."""
@@ -140,12 +145,14 @@ class Kinematics:
         """Joint positions that put the tool frame at ``target``, starting from ``seed``.
 
         Each round runs PyBullet's solver from the previous round's answer (clipped to the
-        joint limits); the best answer is returned with its remaining error, so the caller
-        decides whether the target was reachable.
+        joint limits), until within tolerance or ``STALL`` rounds bring no progress; the best
+        answer is returned with its remaining error, so the caller decides whether the target
+        was reachable.
         """
         link_position, link_orientation = self.link_target(target)
         current = np.clip(np.asarray(seed, dtype=float), self.lower, self.upper)
         best: Solution | None = None
+        stalled = 0
         for _ in range(rounds):
             self._set(current)
             answer = self.client.calculateInverseKinematics(
@@ -164,9 +171,11 @@ class Kinematics:
                 float(np.linalg.norm(position - target[0])),
                 orientation_distance(orientation, target[1]),
             )
-            if best is None or _score(solution) < _score(best):
-                best = solution
-            if solution.within(position_tolerance, orientation_tolerance):
+            if best is None or _score(solution) < _score(best) - 1e-5:
+                best, stalled = solution, 0
+            else:
+                stalled += 1
+            if solution.within(position_tolerance, orientation_tolerance) or stalled >= STALL:
                 break
         assert best is not None
         return best
