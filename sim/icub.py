@@ -76,7 +76,10 @@ class ICub(Embodiment):
     def _flags(self) -> int:
         flags = self.client.URDF_MERGE_FIXED_LINKS
         if self.self_collision:
-            flags |= self.client.URDF_USE_SELF_COLLISION
+            flags |= (
+                self.client.URDF_USE_SELF_COLLISION
+                | self.client.URDF_USE_SELF_COLLISION_EXCLUDE_ALL_PARENTS
+            )
         return flags
 
     def _base(self) -> Pose:

@@ -53,6 +53,13 @@ def test_every_word_runs_for_five_seeds_on_both_robots(word, seed, robot, word_p
     assert episode.achieved, _failures(episode)
 
 
+@pytest.mark.slow
+def test_self_collision_leaves_the_words_achievable(word_plans):
+    for word in ("ACCEPT", "GIVE", "RECEIVE"):
+        episode = simulate(word_plans[word], seed=0, self_collision=True)
+        assert episode.achieved, (word, _failures(episode))
+
+
 @pytest.mark.parametrize("word", ["GIVE", "RECEIVE", "PICK"])
 def test_the_panda_grasps_by_friction_and_carries_the_object(word, word_plans):
     episode = simulate(word_plans[word], seed=1, robot="panda")
