@@ -17,32 +17,38 @@ TIMESTEP = 1.0 / 240.0
 
 def import_pybullet() -> ModuleType:
     """The ``pybullet`` module, or a ``MissingPackageError`` that says how to install it."""
+    if "pybullet" in sys.modules:
+        return sys.modules["pybullet"]
     try:
-        import pybullet
+        with native_output_silenced(streams=(1, 2)):  # its build time, printed on import
+            import pybullet
     except ImportError:
         raise MissingPackageError("pybullet", "the robot simulation") from None
     return pybullet
 
 
 @contextmanager
-def native_output_silenced() -> Iterator[None]:
-    """Silence what PyBullet's C code prints on stdout (its URDF loader reports every merged
-    link), so that ``--format json`` output stays clean. Python's own ``sys.stdout`` is
-    flushed first and untouched otherwise."""
+def native_output_silenced(streams: tuple[int, ...] = (1,)) -> Iterator[None]:
+    """Silence what PyBullet's C code prints on the given file descriptors (1: stdout, where
+    its URDF loader reports every merged link, so that ``--format json`` output stays clean;
+    2: stderr). Python's own streams are flushed first and untouched otherwise."""
     sys.stdout.flush()
+    sys.stderr.flush()
+    saved: list[tuple[int, int]] = []
     try:
-        fd = sys.__stdout__.fileno() if sys.__stdout__ else 1
-        saved = os.dup(fd)
-    except (OSError, ValueError):  # no real file descriptor (e.g. captured): nothing to hide
-        yield
-        return
+        for fd in streams:
+            saved.append((fd, os.dup(fd)))
+    except OSError:  # no such descriptor (an embedded interpreter): nothing to hide
+        pass
     try:
         with open(os.devnull, "w") as devnull:
-            os.dup2(devnull.fileno(), fd)
+            for fd, _ in saved:
+                os.dup2(devnull.fileno(), fd)
             yield
     finally:
-        os.dup2(saved, fd)
-        os.close(saved)
+        for fd, copy in saved:
+            os.dup2(copy, fd)
+            os.close(copy)
 
 
 def connect(gui: bool = False) -> Any:
