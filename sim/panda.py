@@ -90,7 +90,7 @@ class Panda(Embodiment):
 
         damping = np.full(len(self.movable), 0.01)
         damping[[self.index[name] for name in FINGERS]] = 10.0
-        twin = Kinematics(
+        return Kinematics(
             f"{pybullet_data.getDataPath()}/{URDF}",
             self._base(),
             0,
@@ -98,7 +98,6 @@ class Panda(Embodiment):
             (np.zeros(3), np.array((0.0, 0.0, 0.0, 1.0))),
             damping,
         )
-        return twin
 
     def _face(self) -> Face:
         # A panel of LEDs on the front of the base, facing the table.
