@@ -181,14 +181,16 @@ def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta,
     seeds = sorted(files)
     if seed is None and len(seeds) > 1:
         raise CheckpointError(
-            directory, f"holds {len(seeds)} seeds ({_spans(seeds)})", "choose one (--seed)"
+            directory,
+            f"holds {len(seeds)} seeds ({_spans(seeds)})",
+            "choose one (--seed; for kb run, --network-seed)",
         )
     chosen = seeds[0] if seed is None else seed
     if chosen not in files:
         raise CheckpointError(
             directory,
             f"has no seed {chosen}; it holds {_spans(seeds)}",
-            "choose one of those (--seed)",
+            "choose one of those (--seed; for kb run, --network-seed)",
         )
     path = files[chosen]
     try:

@@ -110,7 +110,7 @@ def test_activate_json(runner, trained):
     ("args", "message"),
     [
         (["ACCETP"], "unknown word 'ACCETP'; did you mean 'ACCEPT'?"),
-        (["ACCEPT"], "holds 2 seeds (0-1); choose one (--seed)"),
+        (["ACCEPT"], "holds 2 seeds (0-1); choose one (--seed; for kb run, --network-seed)"),
         (["ACCEPT", "--seed", "7"], "has no seed 7"),
     ],
 )

@@ -1,0 +1,77 @@
+"""``kb run WORD --checkpoint DIR``: the robot runs what the trained network outputs."""
+
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+import kb
+import net
+from kb.cli import cli
+
+
+@pytest.fixture(scope="module")
+def checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Two seeds of the paper's curriculum, short stages, with rehearsal."""
+    run = net.train(kb.load(), net.TrainingConfig(iterations=3000, rehearse=True), seeds=[0, 1])
+    directory = tmp_path_factory.mktemp("checkpoint")
+    net.save_checkpoint(run, directory)
+    return directory
+
+
+def test_the_plan_is_the_networks_active_primitives(checkpoint):
+    network = net.load_checkpoint(checkpoint, kb.load(), seed=1)
+    active = network.active_primitives("ACCEPT")
+    result = CliRunner().invoke(
+        cli,
+        [
+            "run",
+            "ACCEPT",
+            "--checkpoint",
+            str(checkpoint),
+            "--network-seed",
+            "1",
+            "--format",
+            "json",
+        ],
+    )
+    data = json.loads(result.output)
+    assert data["plan"] == list(active)
+    assert [a["word"] for a in data["actions"]] == list(active)
+    assert data["network"]["active"] == list(active)
+    assert data["network"]["expansion"] == ["GRASP", "STOP", "SMILE", "STOP"]
+    expansion = {"GRASP", "STOP", "SMILE"}
+    assert set(data["network"]["missing"]) == expansion - set(active)
+    assert set(data["network"]["extra"]) == set(active) - expansion
+    assert data["network"]["activations"] == pytest.approx(network.activate("ACCEPT"))
+    achieved = all(a["achieved"] for a in data["actions"])
+    assert result.exit_code == (0 if achieved and active else 1)
+
+
+def test_the_text_says_where_network_and_expansion_differ(checkpoint):
+    result = CliRunner().invoke(
+        cli, ["run", "KEEP", "--checkpoint", str(checkpoint), "--network-seed", "0"]
+    )
+    lines = result.output.splitlines()
+    assert lines[0].startswith(f"network {checkpoint} (seed 0) for KEEP: PUSH=")
+    assert lines[2] == "  expansion: GRASP STOP"
+    network = net.load_checkpoint(checkpoint, kb.load(), seed=0)
+    assert lines[1] == f"  active:    {' '.join(network.active_primitives('KEEP')) or '(none)'}"
+
+
+def test_a_checkpoint_with_several_seeds_needs_one_chosen(checkpoint):
+    result = CliRunner().invoke(cli, ["run", "KEEP", "--checkpoint", str(checkpoint)])
+    assert result.exit_code == 1
+    assert "holds 2 seeds (0-1)" in result.output and "--network-seed" in result.output
+
+
+def test_a_checkpoint_of_another_lexicon_is_refused(checkpoint, tmp_path):
+    other = tmp_path / "other.yaml"
+    other.write_text("primitives:\n  GRASP: grasp\n  STOP: stop\nwords:\n  KEEP: GRASP and STOP\n")
+    result = CliRunner().invoke(
+        cli, ["run", "KEEP", str(other), "--checkpoint", str(checkpoint), "--network-seed", "0"]
+    )
+    assert result.exit_code != 0
+    assert "Traceback" not in result.output
+    assert "lexicon" in result.output
