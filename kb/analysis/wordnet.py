@@ -14,11 +14,11 @@ first), ``data.*`` (the glosses) and ``*.exc`` (irregular inflections). The rule
   not start with a letter (``.22``, ``1st``) is dropped. Both are counted.
 - **Content words** of a gloss: lower-cased tokens (letters and digits, joined by ``'``,
   ``.``, ``-`` or ``/``), NLTK's English stop words and gloss abbreviations dropped. The longest
-  run of tokens that is a multi-word lemma (``hot dog``, ``united states``) is taken as that
-  lemma, provided none of its words is a stop word (``capital of Armenia`` stays CAPITAL and
-  ARMENIA), allowing an inflected last word. Any other
-  token becomes a lemma by WordNet's morphy (``kb.analysis.morphy``); one that has none is split
-  at its ``'``, ``.``, ``-``, ``/`` and its parts are tried; what still has no lemma is dropped.
+  run of tokens that is a multi-word lemma (``hot dog``, ``united states``; the last word may be
+  inflected) is taken as that lemma, provided none of its words is a stop word (``capital of
+  Armenia`` stays CAPITAL and ARMENIA). Any other token becomes a lemma by WordNet's morphy
+  (``kb.analysis.morphy``); one that has none is split at its ``'``, ``.``, ``-``, ``/`` and its
+  parts are tried; what still has no lemma is dropped.
 - A word's own name is taken out of its definition (with senses united, a gloss that uses the
   word names another sense of it), and repeats are kept once.
 - A word whose glosses give no content word cannot be learnt from a definition: it becomes a

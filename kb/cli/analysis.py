@@ -12,18 +12,19 @@ from typing import TypeVar
 
 import click
 
-from kb.analysis.depth import (
-    DEFAULT_PRIMITIVES_LIMIT,
-    LexiconAnalysis,
-    WordDepth,
-    analyze_lexicon,
-)
+from kb.analysis.depth import DEFAULT_PRIMITIVES_LIMIT, analyze_lexicon
 from kb.analysis.dictionary import DictionaryAnalysis, analyze_dictionary
 from kb.analysis.grounding_set import DEFAULT_TIME_LIMIT
 from kb.analysis.lexicon_writer import grounded_lexicon_text
+from kb.analysis.report import (
+    dictionary_json,
+    dictionary_text,
+    indistinguishable_warnings,
+    lexicon_json,
+    lexicon_text,
+)
 from kb.cli.common import echo_json, format_option, paths_argument
 from kb.errors import UsageError
-from kb.knowledge import level_name
 from kb.load import load, load_dictionary
 
 T = TypeVar("T")
@@ -153,221 +154,6 @@ def _report_plots(paths: list[Path], quiet: bool) -> None:
     if not quiet:
         for path in paths:
             click.echo(f"wrote {path}", err=True)
-
-
-# -- output of a lexicon -----------------------------------------------------------------------
-
-
-def indistinguishable_warnings(analysis: LexiconAnalysis) -> list[str]:
-    """One line per group of words whose targets are the same set of primitives."""
-    words = {w.word: w for w in analysis.words}
-
-    def primitives(word: WordDepth) -> str:
-        if word.primitives is None:
-            return f"{word.distinct_primitives} primitives"
-        return ", ".join(sorted(word.primitives))
-
-    return [
-        f"{', '.join(group)} are grounded in the same primitives "
-        f"({primitives(words[group[0]])}): the network cannot tell them apart"
-        for group in analysis.indistinguishable
-    ]
-
-
-def lexicon_json(analysis: LexiconAnalysis) -> dict[str, object]:
-    return {
-        "name": analysis.name,
-        "content_hash": analysis.content_hash,
-        "words": len(analysis.words),
-        "per_word": [
-            {
-                "word": w.word,
-                "level": w.level,
-                "level_name": level_name(w.level),
-                "distinct_primitives": w.distinct_primitives,
-                "primitives": None if w.primitives is None else list(w.primitives),
-                "multiset": None if w.multiset is None else dict(w.multiset),
-                "expansion_size": w.expansion_size,
-                "tree_size": w.tree_size,
-                "fan_in": w.fan_in,
-                "dependents": w.dependents,
-                "transitive_dependents": w.transitive_dependents,
-            }
-            for w in analysis.words
-        ],
-        "levels": [
-            {
-                "name": level.name,
-                "index": level.index,
-                "words": level.words,
-                "mean_expansion": level.mean_expansion,
-                "max_expansion": level.max_expansion,
-                "mean_tree_size": level.mean_tree_size,
-                "mean_fan_in": level.mean_fan_in,
-            }
-            for level in analysis.levels
-        ],
-        "reach": [
-            {"primitive": r.primitive, "words": r.words, "share": r.share} for r in analysis.reach
-        ],
-        "indistinguishable": [list(group) for group in analysis.indistinguishable],
-        "warnings": indistinguishable_warnings(analysis),
-    }
-
-
-def lexicon_text(analysis: LexiconAnalysis) -> str:
-    def grounded_in(word: WordDepth) -> str:
-        if word.multiset is None:
-            return f"({word.distinct_primitives} primitives)"
-        return " ".join(f"{p}x{n}" if n > 1 else p for p, n in word.multiset.items())
-
-    rows = [
-        (
-            w.word,
-            level_name(w.level),
-            grounded_in(w),
-            str(w.expansion_size),
-            str(w.tree_size),
-            str(w.fan_in),
-            str(w.dependents),
-            str(w.transitive_dependents),
-        )
-        for w in analysis.words
-    ]
-    head = ("word", "level", "grounded in", "size", "tree", "fan-in", "deps", "all deps")
-    lines = [f"{analysis.name}: {len(analysis.words)} words, {len(analysis.levels)} levels", ""]
-    lines += _table(head, rows, numeric_from=3)
-    lines.append("")
-    lines += _table(
-        ("level", "words", "mean size", "max size", "mean tree", "mean fan-in"),
-        [
-            (
-                level.name,
-                str(level.words),
-                f"{level.mean_expansion:.2f}",
-                str(level.max_expansion),
-                f"{level.mean_tree_size:.2f}",
-                f"{level.mean_fan_in:.2f}",
-            )
-            for level in analysis.levels
-        ],
-        numeric_from=1,
-    )
-    lines.append("")
-    lines += _table(
-        ("primitive", "words reaching it", "share"),
-        [(r.primitive, str(r.words), f"{100 * r.share:.0f}%") for r in analysis.reach],
-        numeric_from=1,
-    )
-    return "\n".join(lines)
-
-
-def _table(head: tuple[str, ...], rows: list[tuple[str, ...]], numeric_from: int) -> list[str]:
-    """Columns padded to their widest cell; numbers right-aligned."""
-    widths = [max(len(row[i]) for row in (head, *rows)) for i in range(len(head))]
-
-    def line(row: tuple[str, ...]) -> str:
-        cells = [
-            cell.rjust(width) if i >= numeric_from else cell.ljust(width)
-            for i, (cell, width) in enumerate(zip(row, widths, strict=True))
-        ]
-        return "  ".join(cells).rstrip()
-
-    return [line(head), *(line(row) for row in rows)]
-
-
-# -- output of a dictionary --------------------------------------------------------------------
-
-
-def dictionary_json(analysis: DictionaryAnalysis, time_limit: float) -> dict[str, object]:
-    total = len(analysis.words)
-
-    def part(words: tuple[str, ...], **extra: object) -> dict[str, object]:
-        return {
-            "size": len(words),
-            "share": len(words) / total if total else 0.0,
-            **extra,
-            "words": list(words),
-        }
-
-    grounding = analysis.grounding_set
-    return {
-        "name": analysis.name,
-        "words": total,
-        "definitions": analysis.definitions,
-        "undefined": part(analysis.undefined),
-        "kernel": part(analysis.kernel),
-        "core": part(
-            analysis.core,
-            components=analysis.core_components,
-            definition="union of the kernel's strongly connected components that no other "
-            "component feeds into, words without a definition and those they alone define "
-            "set aside",
-        ),
-        "satellites": part(analysis.satellites, components=analysis.satellite_components),
-        "largest_component": analysis.largest_component,
-        "components": len(analysis.component_sizes),
-        "grounding_set": part(
-            grounding.words,
-            lower_bound=grounding.lower_bound,
-            optimal=grounding.optimal,
-            method=grounding.method,
-            undefined=len(analysis.undefined),
-            feedback=grounding.size - len(analysis.undefined),
-            reduced_words=grounding.reduced_words,
-            reduced_edges=grounding.reduced_edges,
-            taken_by_rules=grounding.taken_by_rules,
-            rounds=grounding.rounds,
-            cycles=grounding.cycles,
-            time_limit=time_limit,
-            seconds=grounding.seconds,
-        ),
-        "lower_bound": grounding.lower_bound,
-        "curriculum": [
-            {
-                "name": level.name,
-                "index": level.index,
-                "size": len(level.words),
-                "words": list(level.words),
-            }
-            for level in analysis.curriculum
-        ],
-    }
-
-
-def dictionary_text(analysis: DictionaryAnalysis) -> str:
-    total = len(analysis.words)
-    grounding = analysis.grounding_set
-
-    def row(label: str, size: int, note: str = "") -> str:
-        share = f"{100 * size / total:5.1f}%" if total else ""
-        return f"  {label:<14}{size:>9,}  {share}  {note}".rstrip()
-
-    if grounding.optimal:
-        quality = f"minimum ({grounding.method})"
-    else:
-        gap = grounding.size - grounding.lower_bound
-        quality = f"lower bound {grounding.lower_bound:,}: at most {gap:,} above the minimum"
-    levels = analysis.curriculum
-    shown = " ".join(f"{level.name}:{len(level.words):,}" for level in levels[:8])
-    more = f" … {len(levels)} levels" if len(levels) > 8 else ""
-    lines = [
-        f"{analysis.name}: {total:,} words, {analysis.definitions:,} definition words",
-        row("undefined", len(analysis.undefined), "no definition: grounded directly"),
-        row("kernel", len(analysis.kernel)),
-        row("core", len(analysis.core), _components(analysis.core_components)),
-        row("satellites", len(analysis.satellites), _components(analysis.satellite_components)),
-        row("grounding set", grounding.size, quality),
-        f"  largest strongly connected component of the kernel: {analysis.largest_component:,}",
-        f"  curriculum: {shown}{more}",
-    ]
-    if grounding.size <= 40:
-        lines.append(f"  grounding set: {' '.join(grounding.words)}")
-    return "\n".join(lines)
-
-
-def _components(count: int) -> str:
-    return f"{count:,} component{'s' * (count != 1)}"
 
 
 # -- kb ground ---------------------------------------------------------------------------------
