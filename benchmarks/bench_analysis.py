@@ -88,8 +88,10 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
     grounding = analysis["grounding_set"]
     print(f"kb analyze --dictionary: {analyze_seconds:.1f} s (target < 60 s)")
     print(f"    words          {words:>8,}")
-    for part in ("kernel", "core", "satellites"):
-        print(f"    {part:<15}{share(analysis[part]['size'], words)}")
+    print(f"    kernel         {share(analysis['kernel']['size'], words)}")
+    for part in ("core", "satellites"):
+        print(f"    {part:<15}{share(analysis[part]['size'], words)}  "
+              f"({analysis[part]['components']:,} components)")  # fmt: skip
     print(f"    grounding set  {share(grounding['size'], words)}  ({grounding['method']}, "
           f"lower bound {grounding['lower_bound']:,}, gap "
           f"{grounding['size'] - grounding['lower_bound']:,})")  # fmt: skip
@@ -123,6 +125,8 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
             "steps": analysis["seconds"],
             "words": words,
             **{p: analysis[p]["size"] for p in ("undefined", "kernel", "core", "satellites")},
+            "core_components": analysis["core"]["components"],
+            "satellite_components": analysis["satellites"]["components"],
             "largest_component": analysis["largest_component"],
             "grounding_set": {k: v for k, v in grounding.items() if k != "words"},
             "levels": len(analysis["curriculum"]),
