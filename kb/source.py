@@ -308,11 +308,7 @@ class _Walker:
         self.parsed.declared.setdefault(name, kind)
         if NAME_RE.match(name):
             return name
-        upper = re.sub(r"[^A-Z0-9_]", "_", name.upper())
-        hint = "word names are upper-case letters, digits and '_', starting with a letter"
-        if NAME_RE.match(upper):
-            hint += f": did you mean {upper!r}?"
-        self.report("E011", key_node, f"{name!r} is not a word name", hint)
+        self.report("E011", key_node, f"{name!r} is not a word name", _name_hint(name))
         return None
 
     def primitive(self, key_node: yaml.ScalarNode, value: yaml.Node) -> None:
@@ -426,12 +422,7 @@ class _Walker:
             if NAME_RE.match(token):
                 continue
             ok = False
-            upper = token.upper()
-            hint = "word names are upper-case letters, digits and '_', starting with a letter"
-            if NAME_RE.match(upper):
-                hint += f": did you mean {upper!r}?"
-            elif " " in token.strip():
-                hint = "give one word per list item"
+            hint = "give one word per list item" if " " in token.strip() else _name_hint(token)
             self.report(
                 "E011",
                 Position(file=self.file, line=line, column=column),
@@ -508,6 +499,17 @@ class _Walker:
     ) -> None:
         position = Position(file=self.file, line=where[0], column=where[1])
         self.report("E013", position, f"in the description of {owner}: {problem}", hint)
+
+
+def _name_hint(text: str) -> str:
+    """What a word name looks like, and the name ``text`` was probably meant to be.
+
+    >>> _name_hint("move-arm").split(": ")[-1]
+    "did you mean 'MOVE_ARM'?"
+    """
+    hint = "word names are upper-case letters, digits and '_', starting with a letter"
+    upper = re.sub(r"[^A-Z0-9_]", "_", text.upper())
+    return f"{hint}: did you mean {upper!r}?" if NAME_RE.match(upper) else hint
 
 
 def _is_null(node: yaml.Node) -> bool:
