@@ -18,12 +18,13 @@ if TYPE_CHECKING:
 
 @dataclass(frozen=True, slots=True)
 class Entry:
-    """A word to write: a description, or none for a primitive whose motor program is still to
-    be given."""
+    """A word to write: a description, or none for a primitive, whose motor program may still
+    be to be given."""
 
     name: str
     description: tuple[str, ...] = ()
     gloss: str | None = None
+    motor: str | None = None
 
     @property
     def is_primitive(self) -> bool:
@@ -86,18 +87,21 @@ def _section_lines(section: Section) -> Iterable[str]:
 def _value(entry: Entry) -> str:
     gloss = json.dumps(entry.gloss, ensure_ascii=False) if entry.gloss else None
     if entry.is_primitive:
-        return f"{{motor: ~, gloss: {gloss}}}" if gloss else "~"
+        motor = entry.motor or "~"
+        return f"{{motor: {motor}, gloss: {gloss}}}" if gloss else motor
     words = f"[{', '.join(entry.description)}]"
     return f"{{is: {words}, gloss: {gloss}}}" if gloss else words
 
 
 def grounded_lexicon_text(lexicon: Lexicon, analysis: DictionaryAnalysis) -> str:
     """A dictionary rewritten as a lexicon ``kb validate --no-motors`` accepts: the grounding
-    set as primitives with no motor program yet, every other word with its definition, level
-    by level of the curriculum the grounding set induces."""
+    set as primitives (with no motor program yet, unless the dictionary gave one), every other
+    word with its definition, level by level of the curriculum the grounding set induces."""
     words = {word.name: word for word in lexicon.words}
     grounding = analysis.grounding_set
-    primitives = [Entry(name, gloss=words[name].gloss) for name in grounding.words]
+    primitives = [
+        Entry(name, gloss=words[name].gloss, motor=words[name].motor) for name in grounding.words
+    ]
     levels = [
         Section(
             f"{level.name}: {len(level.words)} word{'s' * (len(level.words) != 1)}",

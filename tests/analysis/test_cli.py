@@ -156,3 +156,15 @@ def test_ground_keeps_definitions_and_glosses(runner, write, tmp_path):
         if not word.is_primitive:
             assert word.description == original[word.name].description
     assert base.levels[0].words in (("HEN",), ("EGG",))
+
+
+def test_ground_keeps_the_motor_programs_a_dictionary_gives(runner, tmp_path):
+    out = tmp_path / "grounded.yaml"
+    paper = str(kb.default_lexicon())
+    assert runner.invoke(cli, ["ground", "--dictionary", paper, "--out", str(out)]).exit_code == 0
+    assert runner.invoke(cli, ["validate", str(out)]).exit_code == 0
+    grounded, shipped = kb.load([out]), kb.load()
+    assert {w.name: w.motor for w in grounded.primitives} == {
+        w.name: w.motor for w in shipped.primitives
+    }
+    assert [lv.words for lv in grounded.levels] == [lv.words for lv in shipped.levels]
