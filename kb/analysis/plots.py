@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
+    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
     from kb.analysis.depth import LexiconAnalysis
@@ -26,36 +27,68 @@ def _save(figure: Figure, directory: Path, name: str) -> Path:
     return path
 
 
+NAMED_LEVELS = 20
+"""Up to this many levels the axis names them (BG, HG1, …); beyond, it numbers them."""
+LARGEST_PLOTTED = 10**308
+NAMED_PRIMITIVES = 30
+"""Primitives shown in ``reach.png``, most-reaching first."""
+
+
+def _levels_axis(axes: Axes, names: list[str]) -> list[int]:
+    """Positions 0, 1, … for the levels, labelled by name when there are few."""
+    positions = list(range(len(names)))
+    if len(names) <= NAMED_LEVELS:
+        axes.set_xticks(positions, names)
+        axes.set_xlabel("level")
+    else:
+        from matplotlib.ticker import MaxNLocator
+
+        axes.xaxis.set_major_locator(MaxNLocator(integer=True))
+        axes.set_xlabel("level (0 is BG)")
+    return positions
+
+
+def _plottable(count: int) -> float:
+    """A count as a float, capped where floats end (expansions can pass 10^308)."""
+    return float(min(count, LARGEST_PLOTTED))
+
+
 def plot_lexicon(analysis: LexiconAnalysis, directory: Path) -> list[Path]:
     """``levels.png`` (words and mean fan-in per level), ``expansion.png`` (expansion size of
-    every word by level) and ``reach.png`` (share of defined words each primitive grounds)."""
+    every word by level) and ``reach.png`` (share of defined words each primitive grounds, for
+    the 30 that ground most)."""
     names = [level.name for level in analysis.levels]
     paths = []
 
     figure = _figure()
     axes = figure.subplots()
-    axes.bar(names, [level.words for level in analysis.levels], color="tab:blue")
-    axes.set(xlabel="level", ylabel="words", title=f"{analysis.name}: words per level")
+    positions = _levels_axis(axes, names)
+    axes.bar(positions, [level.words for level in analysis.levels], color="tab:blue")
+    axes.set(ylabel="words", title=f"{analysis.name}: words per level")
     fan_in = axes.twinx()
-    fan_in.plot(names, [level.mean_fan_in for level in analysis.levels], "o-", color="tab:orange")
+    fan_in.plot(positions, [lv.mean_fan_in for lv in analysis.levels], "o-", color="tab:orange")
     fan_in.set_ylabel("mean fan-in (words per description)", color="tab:orange")
     paths.append(_save(figure, directory, "levels"))
 
     figure = _figure()
     axes = figure.subplots()
     by_level = [
-        [w.expansion_size for w in analysis.words if w.level == level.index]
+        [_plottable(w.expansion_size) for w in analysis.words if w.level == level.index]
         for level in analysis.levels
     ]
-    axes.boxplot(by_level, tick_labels=names)
+    axes.boxplot(by_level, positions=_levels_axis(axes, names), manage_ticks=False)
     axes.set_yscale("log")
-    axes.set(xlabel="level", ylabel="primitives in the flat expansion", title="expansion size")
+    axes.set(ylabel="primitives in the flat expansion", title="expansion size")
     paths.append(_save(figure, directory, "expansion"))
 
     figure = _figure()
     axes = figure.subplots()
-    axes.bar([r.primitive for r in analysis.reach], [100 * r.share for r in analysis.reach])
-    axes.set(ylabel="% of defined words reaching it", title="what each primitive carries")
+    shown = analysis.reach[:NAMED_PRIMITIVES]
+    axes.bar([r.primitive for r in shown], [100 * r.share for r in shown])
+    title = "what each primitive carries"
+    if len(analysis.reach) > len(shown):
+        title += f" (the {len(shown)} that carry most, of {len(analysis.reach):,})"
+    axes.set(ylabel="% of defined words reaching it", title=title)
     axes.tick_params(axis="x", labelrotation=90)
     paths.append(_save(figure, directory, "reach"))
     return paths
