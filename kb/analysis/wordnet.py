@@ -37,7 +37,7 @@ from typing import Literal
 from kb.analysis.lexicon_writer import Entry, Section, lexicon_text
 from kb.analysis.morphy import PARTS_OF_SPEECH, Morphy
 from kb.analysis.stop_words import STOP_WORDS
-from kb.errors import UsageError
+from kb.errors import KbError, UsageError
 from kb.model import NAME_RE
 
 DEFAULT_WORDNET_DIR = Path("/usr/share/wordnet")
@@ -86,19 +86,34 @@ def _database_file(directory: Path, name: str) -> Path:
     return path
 
 
-def _data_lines(path: Path) -> Iterator[str]:
-    with path.open(encoding="utf-8", errors="replace") as lines:
-        for line in lines:
-            if line.strip() and not line.startswith(_LICENSE_LINE):
-                yield line
+class WordNetError(KbError):
+    """A database file that is not in WordNet 3.0's format."""
+
+    def __init__(self, where: str, problem: str) -> None:
+        super().__init__(
+            f"{where}: {problem}; is this a WordNet 3.0 database (apt-get install wordnet-base)?"
+        )
+
+
+def _data_lines(path: Path) -> Iterator[tuple[int, str]]:
+    """The numbered lines of a database file after its licence."""
+    try:
+        with path.open(encoding="utf-8", errors="replace") as lines:
+            for number, line in enumerate(lines, 1):
+                if line.strip() and not line.startswith(_LICENSE_LINE):
+                    yield number, line
+    except OSError as error:
+        raise UsageError(f"{path}: cannot read it: {error.strerror or error}") from None
 
 
 def _read_index(path: Path) -> dict[str, tuple[str, ...]]:
     """``lemma pos synset_cnt p_cnt [ptr…] sense_cnt tagsense_cnt offset…``: offsets last."""
     senses = {}
-    for line in _data_lines(path):
+    for number, line in _data_lines(path):
         fields = line.split()
-        synsets = int(fields[2])
+        synsets = int(fields[2]) if len(fields) > 2 and fields[2].isdigit() else 0
+        if synsets < 1 or len(fields) < 4 + synsets:
+            raise WordNetError(f"{path}:{number}", "not an index line (lemma pos synset_cnt …)")
         senses[fields[0]] = tuple(fields[-synsets:])
     return senses
 
@@ -106,7 +121,9 @@ def _read_index(path: Path) -> dict[str, tuple[str, ...]]:
 def _read_definitions(path: Path) -> dict[str, str]:
     """Each synset's gloss without its quoted examples: ``offset … | gloss``."""
     definitions = {}
-    for line in _data_lines(path):
+    for number, line in _data_lines(path):
+        if not line[:8].isdigit():
+            raise WordNetError(f"{path}:{number}", "not a data line (a synset offset first)")
         offset, _, gloss = line.partition(" | ")
         parts = (part.strip() for part in _EXAMPLE.sub("", gloss).split(";"))
         definitions[offset.split(" ", 1)[0]] = "; ".join(part for part in parts if part)
@@ -119,7 +136,7 @@ def _read_exceptions(path: Path) -> dict[str, tuple[str, ...]]:
         return {}
     return {
         fields[0]: tuple(fields[1:])
-        for fields in (line.split() for line in _data_lines(path))
+        for fields in (line.split() for _, line in _data_lines(path))
         if len(fields) > 1
     }
 
@@ -214,6 +231,9 @@ def import_wordnet(wordnet: WordNet, *, senses: Senses = "all") -> WordNetImport
             for pos in PARTS_OF_SPEECH
             for offset in _chosen(wordnet.senses[pos].get(lemma, ()), senses)
         )
+        for pos, offset in synsets:
+            if offset not in wordnet.definitions[pos]:
+                raise WordNetError(f"index.{pos}", f"{name} has synset {offset}, not in data.{pos}")
         counts.senses += len(synsets)
         words = dict.fromkeys(w for synset in synsets for w in reader.content_names(*synset))
         if name in words:

@@ -122,7 +122,7 @@ def analyze(
         if plots_dir is not None:
             from kb.analysis.plots import plot_dictionary
 
-            _report_plots(progress.run("plots", lambda: plot_dictionary(result, plots_dir)), quiet)
+            _plots(lambda: plot_dictionary(result, plots_dir), plots_dir, progress, quiet)
         return
     base = progress.run("loading", lambda: load(paths or None, require_motors=False))
     depth = progress.run(
@@ -137,7 +137,7 @@ def analyze(
     if plots_dir is not None:
         from kb.analysis.plots import plot_lexicon
 
-        _report_plots(progress.run("plots", lambda: plot_lexicon(depth, plots_dir)), quiet)
+        _plots(lambda: plot_lexicon(depth, plots_dir), plots_dir, progress, quiet)
 
 
 def _analyze_dictionary(
@@ -150,7 +150,26 @@ def _analyze_dictionary(
     )
 
 
-def _report_plots(paths: list[Path], quiet: bool) -> None:
+@contextmanager
+def _writing(path: Path) -> Iterator[None]:
+    """An error writing ``path`` becomes click's clean file error (exit 1)."""
+    try:
+        yield
+    except OSError as error:
+        raise click.FileError(str(path), error.strerror or str(error)) from None
+
+
+def _write(path: Path, text: str) -> None:
+    with _writing(path):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+
+
+def _plots(
+    draw: Callable[[], list[Path]], directory: Path, progress: _Progress, quiet: bool
+) -> None:
+    with _writing(directory):
+        paths = progress.run("plots", draw)
     if not quiet:
         for path in paths:
             click.echo(f"wrote {path}", err=True)
@@ -192,8 +211,7 @@ def ground(
         "analysis", lambda: analyze_dictionary(graph, name=lexicon.name, time_limit=time_limit)
     )
     text = progress.run("writing", lambda: grounded_lexicon_text(lexicon, result))
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(text, encoding="utf-8")
+    _write(out, text)
     grounding = result.grounding_set
     if output_format == "json":
         echo_json(
@@ -259,10 +277,8 @@ def import_lexicon(
         "reading glosses",
         lambda: import_wordnet(wordnet, senses="all" if senses == "all" else "first"),
     )
-    out.mkdir(parents=True, exist_ok=True)
     path = out / "wordnet.yaml"
-    text = progress.run("writing", lambda: wordnet_lexicon_text(imported, wordnet_dir))
-    path.write_text(text, encoding="utf-8")
+    _write(path, progress.run("writing", lambda: wordnet_lexicon_text(imported, wordnet_dir)))
     counts = imported.counts.as_json()
     if output_format == "json":
         echo_json({"out": str(path), "senses": senses, **counts})

@@ -168,3 +168,15 @@ def test_ground_keeps_the_motor_programs_a_dictionary_gives(runner, tmp_path):
         w.name: w.motor for w in shipped.primitives
     }
     assert [lv.words for lv in grounded.levels] == [lv.words for lv in shipped.levels]
+
+
+def test_an_unwritable_output_is_a_clean_error(runner, write, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    path = str(write(DICTIONARY))
+    result = runner.invoke(cli, ["ground", "--dictionary", path, "--out", str(blocker / "x.yaml")])
+    assert result.exit_code == 1
+    assert "Traceback" not in result.output and "x.yaml" in result.output
+    result = runner.invoke(cli, ["analyze", "--plots", str(blocker / "plots"), "-q"])
+    assert result.exit_code == 1
+    assert "Traceback" not in result.output

@@ -6,7 +6,13 @@ import pytest
 
 import kb
 from kb.analysis.morphy import Morphy
-from kb.analysis.wordnet import import_wordnet, lemma_name, read_wordnet, wordnet_lexicon_text
+from kb.analysis.wordnet import (
+    WordNetError,
+    import_wordnet,
+    lemma_name,
+    read_wordnet,
+    wordnet_lexicon_text,
+)
 from kb.cli import cli
 from kb.errors import UsageError
 
@@ -180,3 +186,23 @@ def test_kb_import_without_the_database_is_a_usage_error(runner, tmp_path):
     )
     assert result.exit_code == 2
     assert "apt-get install wordnet-base" in result.output
+
+
+def test_a_malformed_database_file_is_reported_with_its_line(wordnet_dir, runner, tmp_path):
+    index = wordnet_dir / "index.noun"
+    index.write_text(index.read_text() + "broken line\n")
+    with pytest.raises(WordNetError, match=r"index.noun:\d+: not an index line"):
+        read_wordnet(wordnet_dir)
+    result = runner.invoke(
+        cli, ["import", "wordnet", "--wordnet-dir", str(wordnet_dir), "--out", str(tmp_path / "o")]
+    )
+    assert result.exit_code == 1
+    assert "not an index line" in result.output and "Traceback" not in result.output
+
+
+def test_a_synset_missing_from_the_data_file_is_reported(wordnet_dir):
+    data = wordnet_dir / "data.verb"
+    lines = data.read_text().splitlines(keepends=True)
+    data.write_text("".join(line for line in lines if "| make the sound of a dog" not in line))
+    with pytest.raises(WordNetError, match=r"BARK has synset .* not in data\.verb"):
+        import_wordnet(read_wordnet(wordnet_dir))
