@@ -84,11 +84,6 @@ def cycles_left(graph: ShrinkingGraph, grounded: Collection[int], limit: int) ->
     return found
 
 
-def is_acyclic_without(graph: ShrinkingGraph, grounded: Collection[int]) -> bool:
-    """True if removing ``grounded`` leaves no cycle (Kahn's topological sort)."""
-    return topological_order(graph, grounded) is not None
-
-
 def topological_order(graph: ShrinkingGraph, grounded: Collection[int]) -> list[int] | None:
     """The remaining nodes in a topological order, or None if a cycle remains."""
     dead = set(grounded)
