@@ -1,27 +1,8 @@
 from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
 LICENSE = "  1 This software and database is being provided to you, the LICENSEE, by\n"
-
-
-@pytest.fixture
-def runner() -> CliRunner:
-    return CliRunner()
-
-
-@pytest.fixture
-def write(tmp_path: Path):
-    """Write a lexicon file under tmp_path and return its path."""
-
-    def _write(text: str, name: str = "lexicon.yaml") -> Path:
-        path = tmp_path / name
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-        return path
-
-    return _write
 
 
 POS_CODE = {"noun": "n", "verb": "v", "adj": "a", "adv": "r"}

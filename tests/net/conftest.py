@@ -1,5 +1,4 @@
 import pytest
-from click.testing import CliRunner
 
 import kb
 
@@ -49,8 +48,3 @@ def four_levels_file(tmp_path):
     path = tmp_path / "four-levels.yaml"
     path.write_text(FOUR_LEVELS, encoding="utf-8")
     return path
-
-
-@pytest.fixture
-def runner() -> CliRunner:
-    return CliRunner()

@@ -4,14 +4,8 @@ import json
 import os
 
 import pytest
-from click.testing import CliRunner
 
 from kb.cli import cli
-
-
-@pytest.fixture
-def runner() -> CliRunner:
-    return CliRunner()
 
 
 def test_run_prints_each_step_and_exits_0_when_every_outcome_is_achieved(runner):

@@ -1,13 +1,14 @@
+"""Fixtures every part's tests share."""
+
 from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
 
-DATA = Path(__file__).parents[1] / "data"
-
 
 @pytest.fixture
 def runner() -> CliRunner:
+    """Runs ``kb`` commands in-process, as a user would type them."""
     return CliRunner()
 
 
