@@ -38,6 +38,9 @@ time_limit_option = click.option(
 )
 quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
 
+WARNINGS_SHOWN = 20
+"""Groups of indistinguishable words printed on stderr; JSON lists them all."""
+
 
 class _Progress:
     """Step names and times on stderr, when it is a terminal and not ``--quiet``."""
@@ -132,8 +135,15 @@ def analyze(
         echo_json(lexicon_json(depth))
     else:
         click.echo(lexicon_text(depth))
-    for warning in indistinguishable_warnings(depth):
+    warnings = indistinguishable_warnings(depth)
+    for warning in warnings[:WARNINGS_SHOWN]:
         click.echo(f"warning: {warning}", err=True)
+    if len(warnings) > WARNINGS_SHOWN:
+        click.echo(
+            f"warning: ... and {len(warnings) - WARNINGS_SHOWN:,} more groups of words the network"
+            " cannot tell apart (all of them under 'warnings' in --format json)",
+            err=True,
+        )
     if plots_dir is not None:
         from kb.analysis.plots import plot_lexicon
 

@@ -180,3 +180,15 @@ def test_an_unwritable_output_is_a_clean_error(runner, write, tmp_path):
     result = runner.invoke(cli, ["analyze", "--plots", str(blocker / "plots"), "-q"])
     assert result.exit_code == 1
     assert "Traceback" not in result.output
+
+
+def test_analyze_prints_at_most_twenty_indistinguishable_groups(runner, write):
+    lines = ["primitives:"] + [f"  P{i}: push" for i in range(25)] + ["words:"]
+    lines += [f"  A{i}: P{i}" for i in range(25)]
+    path = write("\n".join(lines) + "\n")
+    result = runner.invoke(cli, ["analyze", str(path)])
+    warnings = [line for line in result.stderr.splitlines() if line.startswith("warning:")]
+    assert len(warnings) == 21
+    assert "... and 5 more groups" in warnings[-1]
+    data = json.loads(runner.invoke(cli, ["analyze", str(path), "--format", "json"]).stdout)
+    assert len(data["warnings"]) == 25
