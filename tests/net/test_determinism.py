@@ -10,7 +10,7 @@ from net.presentation import Sweeps
 SHORT = TrainingConfig(iterations=5000, record_every=250)
 
 
-def _same(a: net.TrainingRun, i: int, b: net.TrainingRun, j: int) -> None:
+def assert_same_network(a: net.TrainingRun, i: int, b: net.TrainingRun, j: int) -> None:
     for name in a.weights:
         assert np.array_equal(a.weights[name][i], b.weights[name][j]), name
     for level_a, level_b in zip(a.levels, b.levels, strict=True):
@@ -23,7 +23,7 @@ def test_the_same_seed_gives_the_same_run_bit_for_bit(paper, presentation):
     config = SHORT.model_copy(update={"presentation": presentation})
     first = net.train(paper, config, seeds=[4])
     again = net.train(paper, config, seeds=[4])
-    _same(first, 0, again, 0)
+    assert_same_network(first, 0, again, 0)
 
 
 @pytest.mark.parametrize("rehearse", [False, True])
@@ -31,7 +31,7 @@ def test_seed_k_of_a_batch_equals_seed_k_alone(four_levels, rehearse):
     config = SHORT.model_copy(update={"rehearse": rehearse})
     batch = net.train(four_levels, config, seeds=[3, 8, 21])
     for k, seed in enumerate(batch.seeds):
-        _same(batch, k, net.train(four_levels, config, seeds=[seed]), 0)
+        assert_same_network(batch, k, net.train(four_levels, config, seeds=[seed]), 0)
 
 
 def test_different_seeds_give_different_networks(paper):
