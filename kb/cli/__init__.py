@@ -1,7 +1,7 @@
 """The ``kb`` command: the one place where the lexicon, the network and the robot meet.
 
-Each subcommand lives in a module of this package and is imported only when it runs (or when
-``kb --help`` lists it), so ``kb validate`` never pays for torch or PyBullet.
+Each subcommand lives in a module of this package and is imported only when it runs, so
+``kb validate`` and ``kb --help`` never pay for torch or PyBullet.
 """
 
 from __future__ import annotations
@@ -13,20 +13,23 @@ import click
 
 from kb.cli.common import report_errors
 
-COMMANDS: dict[str, str] = {
-    "validate": "kb.cli.lexicon:validate",
-    "levels": "kb.cli.lexicon:levels",
-    "expand": "kb.cli.lexicon:expand",
-    "graph": "kb.cli.lexicon:graph",
-    "train": "kb.cli.network:train",
-    "activate": "kb.cli.network:activate",
-    "replicate": "kb.cli.network:replicate",
-    "run": "kb.cli.robot:run",
-    "analyze": "kb.cli.analysis:analyze",
-    "ground": "kb.cli.analysis:ground",
-    "import": "kb.cli.analysis:import_lexicon",
+COMMANDS: dict[str, tuple[str, str]] = {
+    "validate": ("kb.cli.lexicon:validate", "Find every problem in a lexicon."),
+    "levels": ("kb.cli.lexicon:levels", "The curriculum: one line a level."),
+    "expand": ("kb.cli.lexicon:expand", "What a word means in primitives."),
+    "graph": ("kb.cli.lexicon:graph", "The dependency graph as DOT or Mermaid."),
+    "train": ("kb.cli.network:train", "Train the grounding network on a lexicon."),
+    "activate": ("kb.cli.network:activate", "A trained network's output for a word."),
+    "replicate": ("kb.cli.network:replicate", "The paper's experiment, over many seeds."),
+    "run": ("kb.cli.robot:run", "Run a word's primitives on the simulated robot."),
+    "analyze": (
+        "kb.cli.analysis:analyze",
+        "Grounding depth of a lexicon, or a dictionary's kernel.",
+    ),
+    "ground": ("kb.cli.analysis:ground", "Write a dictionary as a lexicon on a grounding set."),
+    "import": ("kb.cli.analysis:import_lexicon", "Build a dictionary lexicon from WordNet."),
 }
-"""Subcommand name -> ``module:attribute`` of its click command."""
+"""Subcommand name -> (``module:attribute`` of its click command, the line ``kb --help`` shows)."""
 
 
 class _LazyGroup(click.Group):
@@ -36,13 +39,18 @@ class _LazyGroup(click.Group):
         return sorted(COMMANDS)
 
     def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
-        target = COMMANDS.get(cmd_name)
-        if target is None:
+        if cmd_name not in COMMANDS:
             return None
+        target = COMMANDS[cmd_name][0]
         module, attribute = target.split(":")
         command = getattr(importlib.import_module(module), attribute)
         assert isinstance(command, click.Command), target
         return command
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        """List the subcommands from the table, importing none of them."""
+        with formatter.section("Commands"):
+            formatter.write_dl([(name, COMMANDS[name][1]) for name in self.list_commands(ctx)])
 
     def invoke(self, ctx: click.Context) -> object:
         with report_errors():

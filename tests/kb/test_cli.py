@@ -95,3 +95,34 @@ def test_graph_dot_ranks_each_level(runner):
     mermaid = runner.invoke(cli, ["graph", "--format", "mermaid"]).output
     assert mermaid.startswith("flowchart BT\n")
     assert "  KEEP --> ACCEPT" in mermaid.splitlines()
+
+
+def test_every_listed_command_resolves_and_has_help(runner):
+    from kb.cli import COMMANDS
+
+    listing = runner.invoke(cli, ["--help"]).output
+    for name, (_, summary) in COMMANDS.items():
+        assert f"{name}" in listing and summary in listing
+        result = runner.invoke(cli, [name, "--help"])
+        assert result.exit_code == 0, (name, result.output)
+        assert result.output.startswith(f"Usage: cli {name}")
+
+
+def test_help_and_validate_import_neither_torch_nor_pybullet():
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from kb.cli import cli\n"
+        "for args in (['--help'], ['validate'], ['levels']):\n"
+        "    try:\n"
+        "        cli.main(args, standalone_mode=False)\n"
+        "    except SystemExit:\n"
+        "        pass\n"
+        "print(sorted(m for m in ('torch', 'pybullet', 'numba', 'scipy') if m in sys.modules))\n"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    )
+    assert result.stdout.strip().splitlines()[-1] == "[]"
