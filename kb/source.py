@@ -405,8 +405,8 @@ class _Walker:
                         f"an item of {owner}'s description must be a word, not {_shape(item)}",
                     )
                     return None
-                where = self.at(item)
-                tokens.append((item.value, (where.line, where.column)))
+                mark = item.start_mark
+                tokens.append((item.value, (mark.line + 1, mark.column + 1)))
         else:
             self.report(
                 "E002",
