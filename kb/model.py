@@ -41,10 +41,12 @@ class WordKind(StrEnum):
 class Word(BaseModel):
     """One word of a lexicon.
 
-    >>> at = Position(file="lexicon.yaml", line=3, column=3)
-    >>> keep = Word(name="KEEP", kind="defined", description=("GRASP", "STOP"), position=at)
-    >>> keep.description
-    ('GRASP', 'STOP')
+    >>> keep = Word(
+    ...     name="KEEP", kind="defined", description=("GRASP", "STOP"),
+    ...     file="lexicon.yaml", line=3, column=3,
+    ... )
+    >>> keep.description, str(keep.position)
+    (('GRASP', 'STOP'), 'lexicon.yaml:3:3')
     """
 
     model_config = _FROZEN
@@ -56,10 +58,16 @@ class Word(BaseModel):
     description: tuple[str, ...] = ()
     """The words a defined word is made of, in the order they run on the robot."""
     gloss: str | None = None
-    position: Position
-    """Where the word's name is written."""
-    description_at: tuple[tuple[int, int], ...] = ()
-    """Line and column of each description word, in the word's file (empty if not known)."""
+    file: str
+    """The file the word is written in."""
+    line: int = Field(ge=1)
+    """The line of the word's name (1-based)."""
+    column: int = Field(ge=1)
+    """The column of the word's name (1-based)."""
+    description_lines: tuple[int, ...] = ()
+    """The line of each description word, in the word's file (empty if not known)."""
+    description_columns: tuple[int, ...] = ()
+    """The column of each description word (two flat tuples: a big lexicon has millions)."""
 
     @model_validator(mode="after")
     def _kind_matches_content(self) -> Word:
@@ -67,20 +75,26 @@ class Word(BaseModel):
             raise ValueError("a primitive has a motor program, not a description")
         if self.kind is WordKind.DEFINED and self.motor is not None:
             raise ValueError("a defined word has a description, not a motor program")
-        if self.description_at and len(self.description_at) != len(self.description):
-            raise ValueError("description_at must give one position per description word")
+        given = (len(self.description_lines), len(self.description_columns))
+        if any(given) and given != (len(self.description),) * 2:
+            raise ValueError("give one line and one column per description word, or none")
         return self
 
     @property
     def is_primitive(self) -> bool:
         return self.kind is WordKind.PRIMITIVE
 
+    @property
+    def position(self) -> Position:
+        """Where the word's name is written (kept flat in the model: a big lexicon has many)."""
+        return Position(file=self.file, line=self.line, column=self.column)
+
     def description_position(self, index: int) -> Position:
         """The position of the ``index``-th description word (the word's own if not known)."""
-        if not self.description_at:
+        if not self.description_lines:
             return self.position
-        line, column = self.description_at[index]
-        return Position(file=self.position.file, line=line, column=column)
+        line, column = self.description_lines[index], self.description_columns[index]
+        return Position(file=self.file, line=line, column=column)
 
 
 class Source(BaseModel):

@@ -104,6 +104,11 @@ class _Walker:
 
     # -- positions and diagnostics -------------------------------------------------------------
 
+    def where(self, node: yaml.Node) -> dict[str, str | int]:
+        """The ``file``, ``line`` and ``column`` fields of a word written at ``node``."""
+        mark = node.start_mark
+        return {"file": self.file, "line": mark.line + 1, "column": mark.column + 1}
+
     def at(self, node: yaml.Node) -> Position:
         mark = node.start_mark
         return Position(file=self.file, line=mark.line + 1, column=mark.column + 1)
@@ -349,7 +354,7 @@ class _Walker:
                     kind=WordKind.PRIMITIVE,
                     motor=motor,
                     gloss=gloss,
-                    position=self.at(key_node),
+                    **self.where(key_node),
                 )
             )
 
@@ -370,15 +375,16 @@ class _Walker:
                 )
         description = self.description(key_node, described) if described is not None else None
         if name and description is not None:
-            words, where = description
+            words, lines, columns = description
             self.parsed.words.append(
                 Word(
                     name=name,
                     kind=WordKind.DEFINED,
                     description=words,
                     gloss=gloss,
-                    position=self.at(key_node),
-                    description_at=where,
+                    **self.where(key_node),
+                    description_lines=lines,
+                    description_columns=columns,
                 )
             )
 
@@ -386,8 +392,8 @@ class _Walker:
 
     def description(
         self, key_node: yaml.ScalarNode, node: yaml.Node
-    ) -> tuple[tuple[str, ...], tuple[tuple[int, int], ...]] | None:
-        """The words of a description and their (line, column), or None after reporting why not."""
+    ) -> tuple[tuple[str, ...], tuple[int, ...], tuple[int, ...]] | None:
+        """The words of a description, their lines and their columns; None after saying why not."""
         owner = key_node.value
         if isinstance(node, yaml.ScalarNode):
             if _is_null(node) or not node.value.strip():
@@ -431,7 +437,8 @@ class _Walker:
             )
         if not ok:
             return None
-        return tuple(t for t, _ in tokens), tuple(p for _, p in tokens)
+        words = tuple(token for token, _ in tokens)
+        return words, tuple(at[0] for _, at in tokens), tuple(at[1] for _, at in tokens)
 
     def empty_description(self, owner: str, node: yaml.Node) -> None:
         self.report(

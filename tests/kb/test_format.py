@@ -46,7 +46,7 @@ def test_every_value_keeps_its_line_and_column(write):
     path = write("primitives:\n  GRASP: grasp\n  STOP: stop\nwords:\n  KEEP: GRASP and STOP\n")
     keep = kb.load([path])["KEEP"]
     assert (keep.position.line, keep.position.column) == (5, 3)
-    assert keep.description_at == ((5, 9), (5, 19))
+    assert [str(keep.description_position(i)) for i in range(2)] == [f"{path}:5:9", f"{path}:5:19"]
 
 
 def test_quoted_and_list_descriptions_keep_exact_columns(write):
@@ -55,8 +55,13 @@ def test_quoted_and_list_descriptions_keep_exact_columns(write):
         "  HOLD: [KEEP,  STOP]\n"
     )
     base = kb.load([path])
-    assert base["KEEP"].description_at == ((3, 10), (3, 20))
-    assert base["HOLD"].description_at == ((4, 10), (4, 17))
+
+    def at(word: str) -> list[tuple[int, int]]:
+        positions = [base[word].description_position(i) for i in range(2)]
+        return [(p.line, p.column) for p in positions]
+
+    assert at("KEEP") == [(3, 10), (3, 20)]
+    assert at("HOLD") == [(4, 10), (4, 17)]
 
 
 def test_declaration_order_follows_the_file_not_the_sections(write):
