@@ -1,12 +1,22 @@
-"""The errors ``sim`` raises on purpose; each says what to do about it."""
+"""The errors ``sim`` raises on purpose; each says what to do about it.
+
+``sim`` knows nothing of ``kb`` (DESIGN.md), so its errors have their own base class; the
+``kb`` command turns them into a message and ``exit_code`` as it does its own.
+"""
 
 from __future__ import annotations
 
-from kb.errors import KbError, UsageError
+
+class SimError(Exception):
+    """Base class of the simulator's errors; ``exit_code`` is the status the command exits with."""
+
+    exit_code = 1
 
 
-class SimError(KbError):
-    """Base class of the simulator's errors."""
+class UsageError(SimError):
+    """The caller asked for something impossible: a bad scene, an unknown motor program."""
+
+    exit_code = 2
 
 
 class MissingPackageError(SimError):
@@ -17,7 +27,7 @@ class MissingPackageError(SimError):
         super().__init__(f"{purpose} needs the {package!r} package: pip install {package}")
 
 
-class SceneError(SimError, UsageError):
+class SceneError(UsageError):
     """A scene file that cannot be read or describes an impossible scene (exit 2)."""
 
     def __init__(self, message: str, path: str | None = None, line: int | None = None) -> None:
@@ -27,7 +37,7 @@ class SceneError(SimError, UsageError):
         super().__init__(f"{where}{message}")
 
 
-class UnknownMotorProgramError(SimError, UsageError):
+class UnknownMotorProgramError(UsageError):
     """A plan names a motor program that the embodiment does not have (exit 2)."""
 
     def __init__(self, name: str, known: tuple[str, ...]) -> None:

@@ -13,6 +13,7 @@ import click
 from kb.errors import KbError, LexiconError, UsageError
 from kb.knowledge import KnowledgeBase
 from kb.load import load
+from sim.errors import SimError
 from sim.names import MOTOR_PROGRAM_NAMES
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -47,7 +48,8 @@ def echo_json(data: object) -> None:
 def report_errors() -> Iterator[None]:
     """Turn the libraries' errors into a message on stderr and an exit status, never a traceback.
 
-    A lexicon with errors prints every diagnostic (exit 1); a usage error exits 2.
+    A lexicon with errors prints every diagnostic (exit 1); a usage error exits 2. The robot's
+    errors (``sim.errors``) are handled alike: ``sim`` knows nothing of ``kb``.
     """
     try:
         yield
@@ -57,8 +59,8 @@ def report_errors() -> Iterator[None]:
         click.echo(error.report.summary(), err=True)
         click.echo("kb: the lexicon has errors; fix them (kb validate lists them)", err=True)
         raise click.exceptions.Exit(1) from None
-    except UsageError as error:
-        raise click.UsageError(str(error)) from None
-    except KbError as error:
+    except (KbError, SimError) as error:
+        if error.exit_code == UsageError.exit_code:
+            raise click.UsageError(str(error)) from None
         click.echo(f"kb: error: {error}", err=True)
         raise click.exceptions.Exit(error.exit_code) from None

@@ -59,3 +59,17 @@ def test_the_same_seed_places_the_object_at_the_same_spot():
 def test_a_fixed_position_ignores_the_seed():
     spec = SceneObject(position=(0.25, -0.12))
     assert spec.place(np.random.default_rng(1)) == spec.place(np.random.default_rng(2))
+
+
+def test_the_simulator_imports_nothing_of_kb():
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, sim, sim.run\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('kb', 'net')))"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    )
+    assert result.stdout.strip() == "[]"
