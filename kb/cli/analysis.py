@@ -23,7 +23,14 @@ from kb.analysis.report import (
     lexicon_json,
     lexicon_text,
 )
-from kb.cli.common import echo_json, format_option, paths_argument
+from kb.cli.common import (
+    echo_json,
+    format_option,
+    paths_argument,
+    quiet_option,
+    write_text,
+    writing,
+)
 from kb.errors import UsageError
 from kb.load import load, load_dictionary
 
@@ -36,8 +43,6 @@ time_limit_option = click.option(
     show_default=True,
     help="Seconds the exact grounding-set solver may take; 0 runs only the heuristic.",
 )
-quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
-
 WARNINGS_SHOWN = 20
 """Groups of indistinguishable words printed on stderr; JSON lists them all."""
 
@@ -160,25 +165,10 @@ def _analyze_dictionary(
     )
 
 
-@contextmanager
-def _writing(path: Path) -> Iterator[None]:
-    """An error writing ``path`` becomes click's clean file error (exit 1)."""
-    try:
-        yield
-    except OSError as error:
-        raise click.FileError(str(path), error.strerror or str(error)) from None
-
-
-def _write(path: Path, text: str) -> None:
-    with _writing(path):
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-
-
 def _plots(
     draw: Callable[[], list[Path]], directory: Path, progress: _Progress, quiet: bool
 ) -> None:
-    with _writing(directory):
+    with writing(directory):
         paths = progress.run("plots", draw)
     if not quiet:
         for path in paths:
@@ -221,7 +211,7 @@ def ground(
         "analysis", lambda: analyze_dictionary(graph, name=lexicon.name, time_limit=time_limit)
     )
     text = progress.run("writing", lambda: grounded_lexicon_text(lexicon, result))
-    _write(out, text)
+    write_text(out, text)
     grounding = result.grounding_set
     if output_format == "json":
         echo_json(
@@ -288,7 +278,7 @@ def import_lexicon(
         lambda: import_wordnet(wordnet, senses="all" if senses == "all" else "first"),
     )
     path = out / "wordnet.yaml"
-    _write(path, progress.run("writing", lambda: wordnet_lexicon_text(imported, wordnet_dir)))
+    write_text(path, progress.run("writing", lambda: wordnet_lexicon_text(imported, wordnet_dir)))
     counts = imported.counts.as_json()
     if output_format == "json":
         echo_json({"out": str(path), "senses": senses, **counts})

@@ -35,6 +35,25 @@ def format_option(*choices: str, default: str = "text") -> Callable[[F], F]:
     )
 
 
+quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
+
+
+@contextmanager
+def writing(path: Path) -> Iterator[None]:
+    """An error writing ``path`` becomes click's clean file error (exit 1), not a traceback."""
+    try:
+        yield
+    except OSError as error:
+        raise click.FileError(str(path), error.strerror or str(error)) from None
+
+
+def write_text(path: Path, text: str) -> None:
+    """Write ``text`` to ``path``, making its directory; a failure is a clean file error."""
+    with writing(path):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+
+
 def load_base(paths: tuple[Path, ...]) -> KnowledgeBase:
     """The knowledge base at ``paths`` (the paper's lexicon if none), motors checked."""
     return load(paths or None, motors=MOTOR_PROGRAM_NAMES)

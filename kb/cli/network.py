@@ -19,7 +19,14 @@ from tqdm import tqdm
 
 import kb
 import net
-from kb.cli.common import echo_json, format_option, load_base, paths_argument
+from kb.cli.common import (
+    echo_json,
+    format_option,
+    load_base,
+    paths_argument,
+    quiet_option,
+    write_text,
+)
 from kb.knowledge import KnowledgeBase
 from net import report
 from net.checkpoint import check_output_directory
@@ -75,7 +82,6 @@ first_seed_option = click.option(
 force_option = click.option(
     "--force", is_flag=True, help="Overwrite a checkpoint already in the output directory."
 )
-quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 
 
 @click.command()
@@ -279,5 +285,4 @@ def _progress(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> It
 
 
 def _write_json(path: Path, data: object) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    write_text(path, json.dumps(data, indent=2, ensure_ascii=False) + "\n")
