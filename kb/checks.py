@@ -13,9 +13,9 @@ from itertools import pairwise
 
 import networkx as nx
 
+from groundwork.suggest import closest, closest_many
 from kb.diagnostics import Diagnostic, Note
 from kb.model import Position, Word, WordKind
-from kb.suggest import closest, closest_many
 
 MAX_CYCLE_MEMBERS_SHOWN = 12
 

@@ -4,20 +4,16 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from groundwork.errors import GroundworkError, UnknownNameError, UsageError
+
 if TYPE_CHECKING:
     from kb.diagnostics import Report
 
-
-class KbError(Exception):
-    """Base class of every error the ``kb``, ``net`` and ``sim`` libraries raise on purpose."""
-
-    exit_code = 1
+__all__ = ["KbError", "LexiconError", "UnknownWordError", "UsageError"]
 
 
-class UsageError(KbError):
-    """A path that does not exist, an option that makes no sense: the command line is wrong."""
-
-    exit_code = 2
+class KbError(GroundworkError):
+    """Base class of the errors of the lexicon library (``groundwork.errors`` holds the rest)."""
 
 
 class LexiconError(KbError):
@@ -32,7 +28,9 @@ class LexiconError(KbError):
 
 
 class UnknownWordError(KbError, KeyError):
-    """A word that is not in the lexicon, with the closest names that are."""
+    """A word that is not in the lexicon, with the closest names that are (exit 2)."""
+
+    exit_code = UsageError.exit_code
 
     def __init__(self, word: str, suggestions: tuple[str, ...] = ()) -> None:
         self.word = word
@@ -40,5 +38,4 @@ class UnknownWordError(KbError, KeyError):
         hint = f"; did you mean {' or '.join(map(repr, suggestions))}?" if suggestions else ""
         super().__init__(f"unknown word {word!r}{hint}")
 
-    def __str__(self) -> str:  # KeyError would print the message quoted
-        return str(self.args[0])
+    __str__ = UnknownNameError.__str__

@@ -9,11 +9,11 @@ from itertools import chain
 
 import networkx as nx
 
+from groundwork.suggest import closest
 from kb.errors import UnknownWordError
 from kb.expansion import Expansion, ExpansionNode
 from kb.model import Lexicon, Word
 from kb.performance import paused_gc
-from kb.suggest import closest
 
 
 def level_name(index: int) -> str:

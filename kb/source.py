@@ -16,10 +16,10 @@ from pathlib import Path
 
 import yaml
 
+from groundwork.suggest import closest
 from kb.diagnostics import Diagnostic, Note
 from kb.model import NAME_RE, Position, Source, Word, WordKind
 from kb.performance import Phases
-from kb.suggest import closest
 
 TOP_KEYS = ("name", "description", "primitives", "words")
 PRIMITIVE_KEYS = ("motor", "gloss")

@@ -13,7 +13,7 @@ from typing import Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from kb.suggest import closest
+from groundwork.suggest import closest
 from net.errors import ConfigError
 
 Presentation = Literal["shuffled", "cyclic"]

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from kb.errors import KbError
+from groundwork.errors import GroundworkError, UsageError
 
 
-class CheckpointError(KbError):
+class CheckpointError(GroundworkError):
     """A checkpoint that is missing, damaged, or was trained on another lexicon."""
 
     def __init__(self, path: Path, problem: str, hint: str = "") -> None:
@@ -17,10 +17,8 @@ class CheckpointError(KbError):
         super().__init__(f"{path}: {problem}" + (f"; {hint}" if hint else ""))
 
 
-class ConfigError(KbError):
+class ConfigError(UsageError):
     """A training config with an unknown key or a value out of range, with where it is."""
-
-    exit_code = 2
 
     def __init__(self, where: str, problem: str, hint: str = "") -> None:
         self.where = where

@@ -7,8 +7,8 @@ from collections.abc import Sequence
 import torch
 from torch import nn
 
+from groundwork.suggest import closest
 from kb.errors import UnknownWordError
-from kb.suggest import closest
 from net.config import TrainingConfig
 
 ACTIVE_THRESHOLD = 0.5

@@ -62,7 +62,7 @@ def connect(gui: bool = False) -> Any:
 
     if gui and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
         # PyBullet's GUI ends the whole process when there is no X server: check first.
-        raise DisplayError("--gui needs a display (DISPLAY is not set); run without --gui")
+        raise DisplayError("a window needs a display, and DISPLAY is not set; run headless")
     with native_output_silenced():
         client = BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
     client.setGravity(0, 0, -9.81)

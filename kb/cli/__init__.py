@@ -11,7 +11,7 @@ import sys
 
 import click
 
-from kb.cli.common import report_errors
+from kb.cli.common import ERROR_PREFIX, report_errors
 
 COMMANDS: dict[str, tuple[str, str]] = {
     "validate": ("kb.cli.lexicon:validate", "Find every problem in a lexicon."),
@@ -67,5 +67,21 @@ def cli() -> None:
 
 
 def main() -> None:
-    """Entry point of the ``kb`` console script."""
-    sys.exit(cli.main(prog_name="kb", standalone_mode=True))
+    """Entry point of the ``kb`` console script: click's own errors in the one ``kb`` style."""
+    try:
+        code = cli.main(prog_name="kb", standalone_mode=False)
+    except click.exceptions.Exit as exit_:
+        code = exit_.exit_code
+    except click.UsageError as error:
+        if error.ctx is not None:
+            click.echo(error.ctx.get_usage(), err=True)
+            click.echo(f"Try '{error.ctx.command_path} -h' for help.", err=True)
+        click.echo(f"{ERROR_PREFIX}{error.format_message()}", err=True)
+        code = error.exit_code
+    except click.ClickException as error:
+        click.echo(f"{ERROR_PREFIX}{error.format_message()}", err=True)
+        code = error.exit_code
+    except click.Abort:
+        click.echo("kb: interrupted", err=True)
+        code = 130
+    sys.exit(code if isinstance(code, int) else 0)

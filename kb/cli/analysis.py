@@ -12,6 +12,7 @@ from typing import TypeVar
 
 import click
 
+from groundwork.errors import OutputError
 from kb.analysis.depth import DEFAULT_PRIMITIVES_LIMIT, analyze_lexicon
 from kb.analysis.dictionary import DictionaryAnalysis, analyze_dictionary
 from kb.analysis.grounding_set import DEFAULT_TIME_LIMIT
@@ -29,7 +30,6 @@ from kb.cli.common import (
     paths_argument,
     quiet_option,
     write_text,
-    writing,
 )
 from kb.errors import UsageError
 from kb.load import load, load_dictionary
@@ -168,8 +168,10 @@ def _analyze_dictionary(
 def _plots(
     draw: Callable[[], list[Path]], directory: Path, progress: _Progress, quiet: bool
 ) -> None:
-    with writing(directory):
+    try:
         paths = progress.run("plots", draw)
+    except OSError as error:
+        raise OutputError(directory, error.strerror or str(error)) from None
     if not quiet:
         for path in paths:
             click.echo(f"wrote {path}", err=True)

@@ -10,10 +10,12 @@ from typing import Any, TypeVar
 
 import click
 
-from kb.errors import KbError, LexiconError, UsageError
+from groundwork import files
+from groundwork.errors import GroundworkError, OutputExistsError
+from kb.errors import LexiconError
 from kb.knowledge import KnowledgeBase
 from kb.load import load
-from sim.errors import SimError
+from sim.errors import DisplayError
 from sim.names import MOTOR_PROGRAM_NAMES
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -38,20 +40,9 @@ def format_option(*choices: str, default: str = "text") -> Callable[[F], F]:
 quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
 
 
-@contextmanager
-def writing(path: Path) -> Iterator[None]:
-    """An error writing ``path`` becomes click's clean file error (exit 1), not a traceback."""
-    try:
-        yield
-    except OSError as error:
-        raise click.FileError(str(path), error.strerror or str(error)) from None
-
-
 def write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path``, making its directory; a failure is a clean file error."""
-    with writing(path):
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
+    """Write ``text`` to ``path`` whole (``groundwork.files``); a failure is a clean error."""
+    files.write_text(path, text)
 
 
 def load_base(paths: tuple[Path, ...]) -> KnowledgeBase:
@@ -63,12 +54,40 @@ def echo_json(data: object) -> None:
     click.echo(json.dumps(data, indent=2, ensure_ascii=False))
 
 
+CLI_HINTS: dict[type[GroundworkError], str] = {
+    OutputExistsError: "pass --force to replace it",
+    DisplayError: "run without --gui",
+    LexiconError: "fix them (kb validate lists them all)",
+}
+"""What the command line adds to a library error: the option that helps (the libraries never
+name options)."""
+
+ERROR_PREFIX = "kb: error: "
+"""The one prefix of every error the command prints (usage errors also show the usage line)."""
+
+
+def hint_for(error: GroundworkError) -> str | None:
+    """The command-line hint for ``error``, from the closest class in ``CLI_HINTS``."""
+    for cls in type(error).__mro__:
+        if cls in CLI_HINTS:
+            return CLI_HINTS[cls]
+    return None
+
+
+def fail(message: str, exit_code: int, hint: str | None = None) -> click.exceptions.Exit:
+    """Print ``message`` (and ``hint``) the one way errors look, and the exit to raise."""
+    click.echo(f"{ERROR_PREFIX}{message}", err=True)
+    if hint:
+        click.echo(f"kb: hint: {hint}", err=True)
+    return click.exceptions.Exit(exit_code)
+
+
 @contextmanager
 def report_errors() -> Iterator[None]:
     """Turn the libraries' errors into a message on stderr and an exit status, never a traceback.
 
-    A lexicon with errors prints every diagnostic (exit 1); a usage error exits 2. The robot's
-    errors (``sim.errors``) are handled alike: ``sim`` knows nothing of ``kb``.
+    A lexicon with errors prints every diagnostic (exit 1); a usage error exits 2; every other
+    error of groundwork's hierarchy exits with its own ``exit_code``.
     """
     try:
         yield
@@ -76,10 +95,6 @@ def report_errors() -> Iterator[None]:
         for diagnostic in error.report.errors:
             click.echo(diagnostic.format(), err=True)
         click.echo(error.report.summary(), err=True)
-        click.echo("kb: the lexicon has errors; fix them (kb validate lists them)", err=True)
-        raise click.exceptions.Exit(1) from None
-    except (KbError, SimError) as error:
-        if error.exit_code == UsageError.exit_code:
-            raise click.UsageError(str(error)) from None
-        click.echo(f"kb: error: {error}", err=True)
-        raise click.exceptions.Exit(error.exit_code) from None
+        raise fail("the lexicon has errors", error.exit_code, hint_for(error)) from None
+    except GroundworkError as error:
+        raise fail(str(error), error.exit_code, hint_for(error)) from None

@@ -73,10 +73,10 @@ def test_expand_text_and_json(runner):
     assert data["level"] == 2
 
 
-def test_expand_unknown_word_suggests_and_exits_1(runner):
+def test_expand_unknown_word_is_a_usage_error_with_a_suggestion(runner):
     result = runner.invoke(cli, ["expand", "ACEPT"])
-    assert result.exit_code == 1
-    assert "unknown word 'ACEPT'; did you mean 'ACCEPT'?" in result.output
+    assert result.exit_code == 2
+    assert "kb: error: unknown word 'ACEPT'; did you mean 'ACCEPT'?" in result.output
 
 
 def test_a_command_on_a_broken_lexicon_lists_its_errors(runner, write):

@@ -107,17 +107,17 @@ def test_activate_json(runner, trained):
 
 
 @pytest.mark.parametrize(
-    ("args", "message"),
+    ("args", "message", "status"),
     [
-        (["ACCETP"], "unknown word 'ACCETP'; did you mean 'ACCEPT'?"),
-        (["ACCEPT"], "holds 2 seeds (0-1); choose one (--seed; for kb run, --network-seed)"),
-        (["ACCEPT", "--seed", "7"], "has no seed 7"),
+        (["ACCETP"], "unknown word 'ACCETP'; did you mean 'ACCEPT'?", 2),
+        (["ACCEPT"], "holds 2 seeds (0-1); choose one (--seed; for kb run, --network-seed)", 1),
+        (["ACCEPT", "--seed", "7"], "has no seed 7", 1),
     ],
 )
-def test_activate_errors_are_clean(runner, trained, args, message):
+def test_activate_errors_are_clean(runner, trained, args, message, status):
     out, _ = trained
     result = runner.invoke(cli, ["activate", *args, "--checkpoint", str(out)])
-    assert result.exit_code == 1
+    assert result.exit_code == status
     assert message in result.output
     assert "Traceback" not in result.output
 

@@ -56,7 +56,7 @@ def test_a_bad_scene_file_is_a_usage_error(runner, scene_file):
 
 def test_an_unknown_word_is_an_error_with_a_suggestion(runner):
     result = runner.invoke(cli, ["run", "GRAPS"])
-    assert result.exit_code == 1
+    assert result.exit_code == 2
     assert "did you mean 'GRASP'" in result.output
 
 
@@ -87,4 +87,5 @@ def test_gui_without_a_display_is_a_clear_error(runner, monkeypatch):
         pytest.skip("the display check is for X11")
     result = runner.invoke(cli, ["run", "SMILE", "--gui"])
     assert result.exit_code == 1
-    assert "--gui needs a display" in result.output
+    assert "kb: error: a window needs a display" in result.output
+    assert "kb: hint: run without --gui" in result.output
