@@ -2,20 +2,30 @@
 ``seed-K.json`` (lexicon hash, unit order, config, seed, per-level results).
 
 Nothing is ever unpickled. Loading checks the lexicon's content hash, so a network is never
-silently used with a lexicon it was not trained on.
+silently used with a lexicon it was not trained on, and verifies the weights before it trusts
+them: the file is the JSON's sibling of the name it gives, its SHA-256 is the one the JSON
+records (a flipped bit or transposed matrix is caught), its header declares exactly the
+tensors the architecture has (checked before anything is allocated), and every weight is
+finite.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
+import math
 import re
+import struct
 from pathlib import Path
 from typing import NoReturn
 
 import torch
 from pydantic import BaseModel, ConfigDict, ValidationError
-from safetensors import SafetensorError, safe_open
-from safetensors.torch import save_file
+from safetensors import SafetensorError
+from safetensors.torch import load as load_tensors
+from safetensors.torch import save as save_tensors
 
+from groundwork.files import read_bytes, write_bytes, write_text
 from kb.knowledge import KnowledgeBase
 from net.config import TrainingConfig
 from net.errors import CheckpointError
@@ -23,9 +33,13 @@ from net.model import GroundedNet
 from net.results import LevelResult, TrainingRun
 
 FORMAT = "groundwork-net-checkpoint"
-VERSION = 1
+VERSION = 2
 _NAME = re.compile(r"^seed-(\d+)\.json$")
-_STRICT = ConfigDict(frozen=True, extra="forbid")
+_STRICT = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
+_HEADER_LIMIT = 1 << 20
+"""The most bytes a safetensors header of ours may take (a few hundred in practice)."""
+_DTYPE = "F64"
+_ITEM_SIZE = 8
 
 
 class LexiconRef(BaseModel):
@@ -68,6 +82,9 @@ class CheckpointMeta(BaseModel):
     outputs: list[str]
     config: TrainingConfig
     weights: str
+    """The weights file: ``seed-K.safetensors`` beside this JSON, never a path elsewhere."""
+    weights_sha256: str
+    """SHA-256 of the weights file, checked before it is read."""
     levels: list[LevelRecord]
 
 
@@ -88,24 +105,39 @@ def save_checkpoint(run: TrainingRun, directory: Path, *, overwrite: bool = Fals
         tensors = {
             name: torch.from_numpy(array[k]).contiguous() for name, array in run.weights.items()
         }
-        save_file(tensors, directory / weights, metadata=_tag(run.lexicon.content_hash, seed))
-        meta = CheckpointMeta(
-            format=FORMAT,
-            version=VERSION,
-            seed=seed,
-            lexicon=LexiconRef(
-                name=run.lexicon.name,
-                content_hash=run.lexicon.content_hash,
-                files=[source.path for source in run.lexicon.sources],
-            ),
-            inputs=list(run.words),
-            outputs=list(run.primitives),
-            config=run.config,
-            weights=weights,
-            levels=[_level_record(run, level, k) for level in run.levels],
-        )
+        if not all(torch.isfinite(tensor).all() for tensor in tensors.values()):
+            raise CheckpointError(
+                directory / weights,
+                f"the weights of seed {seed} are not finite (training diverged)",
+                "train again with a smaller learning rate",
+            )
+        data = save_tensors(tensors, metadata=_tag(run.lexicon.content_hash, seed))
+        try:
+            meta = CheckpointMeta(
+                format=FORMAT,
+                version=VERSION,
+                seed=seed,
+                lexicon=LexiconRef(
+                    name=run.lexicon.name,
+                    content_hash=run.lexicon.content_hash,
+                    files=[source.path for source in run.lexicon.sources],
+                ),
+                inputs=list(run.words),
+                outputs=list(run.primitives),
+                config=run.config,
+                weights=weights,
+                weights_sha256=hashlib.sha256(data).hexdigest(),
+                levels=[_level_record(run, level, k) for level in run.levels],
+            )
+        except ValidationError as error:
+            raise CheckpointError(
+                directory / f"seed-{seed}.json",
+                f"the results of seed {seed} are not finite ({_first_problem(error)})",
+                "train again with a smaller learning rate",
+            ) from None
+        write_bytes(directory / weights, data)
         path = directory / f"seed-{seed}.json"
-        path.write_text(meta.model_dump_json(indent=1) + "\n", encoding="utf-8")
+        write_text(path, meta.model_dump_json(indent=1) + "\n")
         written.append(path)
     return written
 
@@ -144,24 +176,77 @@ def load_checkpoint(directory: Path, base: KnowledgeBase, seed: int | None = Non
     primitives = [word.name for word in base.primitives]
     if meta.inputs != list(base.names) or meta.outputs != primitives:
         _damaged(path, "its input or output units are not the lexicon's")
+    with torch.device("meta"):  # the architecture's shapes, nothing allocated
+        shapes = {
+            name: tuple(p.shape)
+            for name, p in GroundedNet(base.names, primitives, meta.config).state_dict().items()
+        }
+    tensors = _read_weights(path.with_name(meta.weights), meta, shapes)
     net = GroundedNet(
         base.names, primitives, meta.config, seed=meta.seed, lexicon_hash=base.content_hash
     )
-    weights = path.with_name(meta.weights)
-    try:
-        with safe_open(weights, framework="pt") as handle:
-            tag = handle.metadata() or {}
-            tensors = {name: handle.get_tensor(name) for name in handle.keys()}  # noqa: SIM118
-    except (OSError, SafetensorError) as error:
-        _damaged(weights, f"cannot read the weights ({error})")
-    if tag != _tag(meta.lexicon.content_hash, meta.seed):
-        _damaged(weights, "the weights belong to another checkpoint")
-    expected = {name: tuple(p.shape) for name, p in net.state_dict().items()}
-    found = {name: tuple(t.shape) for name, t in tensors.items()}
-    if found != expected:
-        _damaged(weights, f"tensors {found}, expected {expected}")
-    net.load_state_dict({name: t.to(torch.float64) for name, t in tensors.items()})
+    net.load_state_dict(tensors)
     return net
+
+
+def _read_weights(
+    path: Path, meta: CheckpointMeta, shapes: dict[str, tuple[int, ...]]
+) -> dict[str, torch.Tensor]:
+    """The tensors of the weights file ``path``, verified against ``meta`` and ``shapes``."""
+    expected = 8 + _HEADER_LIMIT + _ITEM_SIZE * sum(math.prod(shape) for shape in shapes.values())
+    try:
+        size = path.stat().st_size
+    except OSError as error:
+        _damaged(path, f"cannot read the weights ({error.strerror or error})")
+    if size > expected:
+        _damaged(path, f"the weights file has {size} bytes, more than the network's {expected}")
+    data = read_bytes(path)
+    if hashlib.sha256(data).hexdigest() != meta.weights_sha256:
+        _damaged(path, "the weights are not the ones written (their SHA-256 differs)")
+    found = _header_shapes(path, data, _tag(meta.lexicon.content_hash, meta.seed))
+    if found != shapes:
+        _damaged(path, f"tensors {found}, expected {shapes}")
+    try:
+        tensors = load_tensors(data)
+    except SafetensorError as error:
+        _damaged(path, f"cannot read the weights ({error})")
+    if not all(torch.isfinite(tensor).all() for tensor in tensors.values()):
+        _damaged(path, "the weights are not all finite numbers")
+    return tensors
+
+
+def _header_shapes(path: Path, data: bytes, tag: dict[str, str]) -> dict[str, tuple[int, ...]]:
+    """The tensor shapes a safetensors file declares, read from its header alone: its metadata
+    must be ``tag``, every tensor float64, and the data exactly as long as the shapes say."""
+    if len(data) < 8:
+        _damaged(path, "cannot read the weights (the file is too short)")
+    (length,) = struct.unpack("<Q", data[:8])
+    if length > min(_HEADER_LIMIT, len(data) - 8):
+        _damaged(path, "cannot read the weights (its header is longer than the file allows)")
+    try:
+        header = json.loads(data[8 : 8 + length])
+    except (UnicodeDecodeError, ValueError):
+        _damaged(path, "cannot read the weights (its header is not JSON)")
+    if not isinstance(header, dict):
+        _damaged(path, "cannot read the weights (its header is not a mapping)")
+    if header.pop("__metadata__", None) != tag:
+        _damaged(path, "the weights belong to another checkpoint")
+    shapes: dict[str, tuple[int, ...]] = {}
+    total = 0
+    for name, entry in header.items():
+        entry = entry if isinstance(entry, dict) else {}
+        shape = entry.get("shape")
+        if (
+            entry.get("dtype") != _DTYPE
+            or not isinstance(shape, list)
+            or not all(isinstance(n, int) and n >= 0 for n in shape)
+        ):
+            _damaged(path, f"tensor {name!r} is not a float64 array of the network")
+        shapes[name] = tuple(shape)
+        total += _ITEM_SIZE * math.prod(shape)
+    if total != len(data) - 8 - length:
+        _damaged(path, "cannot read the weights (its data is not as long as its header says)")
+    return shapes
 
 
 def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta, Path]:
@@ -194,13 +279,9 @@ def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta,
         )
     path = files[chosen]
     try:
-        meta = CheckpointMeta.model_validate_json(path.read_bytes())
-    except OSError as error:
-        _damaged(path, f"cannot be read ({error.strerror or error})")
+        meta = CheckpointMeta.model_validate_json(read_bytes(path))
     except ValidationError as error:
-        first = error.errors()[0]
-        where = ".".join(map(str, first["loc"]))
-        _damaged(path, f"{where}: {first['msg']}" if where else first["msg"])
+        _damaged(path, _first_problem(error))
     if meta.format != FORMAT or meta.version != VERSION:
         _damaged(
             path,
@@ -208,6 +289,8 @@ def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta,
         )
     if meta.seed != chosen:
         _damaged(path, f"it says seed {meta.seed}")
+    if meta.weights != f"seed-{chosen}.safetensors":
+        _damaged(path, f"its weights must be the file seed-{chosen}.safetensors beside it")
     return meta, path
 
 
@@ -259,6 +342,12 @@ def _spans(seeds: list[int]) -> str:
         else:
             spans.append([seed])
     return ", ".join(f"{s[0]}-{s[-1]}" if len(s) > 1 else str(s[0]) for s in spans)
+
+
+def _first_problem(error: ValidationError) -> str:
+    first = error.errors()[0]
+    where = ".".join(map(str, first["loc"]))
+    return f"{where}: {first['msg']}" if where else first["msg"]
 
 
 def _damaged(path: Path, problem: str) -> NoReturn:

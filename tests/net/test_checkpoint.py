@@ -1,7 +1,10 @@
 """Checkpoints round-trip exactly; a missing, damaged or foreign one is a clear error."""
 
+import dataclasses
+import hashlib
 import json
 import pickle
+import struct
 
 import pytest
 import torch
@@ -102,13 +105,13 @@ def test_a_lexicon_changed_in_content_is_refused_but_glosses_do_not_matter(saved
             lambda d: (d / "seed-2.json").write_text("{}"),
             "damaged checkpoint: format: Field required",
         ),
-        (lambda d: (d / "seed-2.safetensors").write_bytes(b"\x00" * 40), "cannot read the weights"),
+        (lambda d: (d / "seed-2.safetensors").write_bytes(b"\x00" * 40), "SHA-256 differs"),
         (lambda d: (d / "seed-2.safetensors").unlink(), "cannot read the weights"),
         (
             lambda d: (d / "seed-2.safetensors").write_bytes(
                 (d / "seed-5.safetensors").read_bytes()
             ),
-            "the weights belong to another checkpoint",
+            "SHA-256 differs",
         ),
         (
             lambda d: (d / "seed-2.json").write_text((d / "seed-5.json").read_text()),
@@ -125,7 +128,7 @@ def test_a_damaged_checkpoint_is_a_clear_error(saved, paper, damage, message):
 def test_truncated_weights_are_a_clear_error(saved, paper):
     weights = saved / "seed-2.safetensors"
     weights.write_bytes(weights.read_bytes()[:-100])
-    with pytest.raises(net.CheckpointError, match="cannot read the weights"):
+    with pytest.raises(net.CheckpointError, match="SHA-256 differs"):
         net.load_checkpoint(saved, paper, 2)
 
 
@@ -137,3 +140,132 @@ def test_an_existing_checkpoint_is_not_overwritten_unless_asked(run, saved, pape
     smaller = net.train(paper, net.TrainingConfig(iterations=500), seeds=[7])
     net.save_checkpoint(smaller, saved, overwrite=True)
     assert sorted(p.name for p in saved.iterdir()) == ["seed-7.json", "seed-7.safetensors"]
+
+
+def _rewrite_weights(directory, seed, change):
+    """Rewrite seed's weights with ``change(tensors)`` applied, and make the JSON agree with
+    the new file (its SHA-256), as a crafted checkpoint would."""
+    from safetensors.torch import load, save
+
+    weights = directory / f"seed-{seed}.safetensors"
+    data = weights.read_bytes()
+    from safetensors import safe_open
+
+    with safe_open(weights, framework="pt") as handle:
+        tag = handle.metadata()
+    tensors = change(load(data))
+    new = save(tensors, metadata=tag)
+    weights.write_bytes(new)
+    meta_path = directory / f"seed-{seed}.json"
+    meta = json.loads(meta_path.read_text())
+    meta["weights_sha256"] = hashlib.sha256(new).hexdigest()
+    meta_path.write_text(json.dumps(meta))
+
+
+def _edit_meta(directory, seed, **changes):
+    path = directory / f"seed-{seed}.json"
+    meta = json.loads(path.read_text())
+    meta.update(changes)
+    path.write_text(json.dumps(meta))
+
+
+def test_the_weights_must_be_the_sibling_file_the_json_names(saved, paper, tmp_path):
+    elsewhere = tmp_path / "elsewhere.safetensors"
+    elsewhere.write_bytes((saved / "seed-2.safetensors").read_bytes())
+    for name in ["../elsewhere.safetensors", str(elsewhere), "seed-5.safetensors"]:
+        _edit_meta(saved, 2, weights=name)
+        with pytest.raises(net.CheckpointError, match=r"must be the file seed-2\.safetensors"):
+            net.load_checkpoint(saved, paper, 2)
+
+
+def test_a_flipped_bit_in_the_weights_is_found(saved, paper):
+    weights = saved / "seed-2.safetensors"
+    data = bytearray(weights.read_bytes())
+    data[-3] ^= 0x10  # a low bit of the last weight: it still loads as a number
+    weights.write_bytes(bytes(data))
+    with pytest.raises(net.CheckpointError, match="SHA-256 differs"):
+        net.load_checkpoint(saved, paper, 2)
+
+
+def test_transposed_weights_are_found(saved, paper):
+    weights = saved / "seed-2.safetensors"
+    from safetensors import safe_open
+    from safetensors.torch import save
+
+    with safe_open(weights, framework="pt") as handle:
+        tag = handle.metadata()
+        tensors = {name: handle.get_tensor(name) for name in handle.keys()}  # noqa: SIM118
+    assert tensors["output.weight"].shape[0] == tensors["output.weight"].shape[1]
+    tensors["output.weight"] = tensors["output.weight"].T.contiguous()
+    weights.write_bytes(save(tensors, metadata=tag))
+    with pytest.raises(net.CheckpointError, match="SHA-256 differs"):
+        net.load_checkpoint(saved, paper, 2)
+
+
+def test_a_huge_shape_is_refused_before_anything_is_allocated(saved, paper):
+    config = json.loads((saved / "seed-2.json").read_text())["config"]
+    _edit_meta(saved, 2, config={**config, "hidden": 10**12})
+    with pytest.raises(net.CheckpointError, match="expected"):
+        net.load_checkpoint(saved, paper, 2)
+
+
+def _craft_header(directory, seed, change):
+    """Rewrite the header of seed's weights with ``change(header)``, the JSON's hash to match."""
+    weights = directory / f"seed-{seed}.safetensors"
+    data = weights.read_bytes()
+    (length,) = struct.unpack("<Q", data[:8])
+    header = json.loads(data[8 : 8 + length])
+    change(header)
+    text = json.dumps(header).encode()
+    crafted = struct.pack("<Q", len(text)) + text + data[8 + length :]
+    weights.write_bytes(crafted)
+    _edit_meta(directory, seed, weights_sha256=hashlib.sha256(crafted).hexdigest())
+
+
+@pytest.mark.parametrize(
+    ("shape", "message"),
+    [
+        ([10**9, 10**9], "its data is not as long as its header says"),
+        ([14, 8], r"tensors \{.*'hidden.weight': \(14, 8\).*expected"),
+    ],
+)
+def test_a_header_declaring_other_shapes_is_refused(saved, paper, shape, message):
+    _craft_header(saved, 2, lambda header: header["hidden.weight"].update(shape=shape))
+    with pytest.raises(net.CheckpointError, match=message):
+        net.load_checkpoint(saved, paper, 2)
+
+
+def test_non_finite_weights_are_refused_when_read(saved, paper):
+    def poison(tensors):
+        tensors["output.bias"][0] = float("nan")
+        return tensors
+
+    _rewrite_weights(saved, 2, poison)
+    with pytest.raises(net.CheckpointError, match="not all finite"):
+        net.load_checkpoint(saved, paper, 2)
+
+
+def test_non_finite_results_in_the_json_are_refused(saved, paper):
+    path = saved / "seed-2.json"
+    text = path.read_text()
+    meta = json.loads(text)
+    rmse = json.dumps(meta["levels"][0]["final_rmse"])
+    path.write_text(text.replace(f'"final_rmse": {rmse}', '"final_rmse": NaN', 1))
+    with pytest.raises(net.CheckpointError, match="final_rmse"):
+        net.load_checkpoint(saved, paper, 2)
+
+
+def test_non_finite_weights_are_refused_when_written(run, tmp_path):
+    weights = {name: array.copy() for name, array in run.weights.items()}
+    weights["hidden.weight"][1, 0, 0] = float("inf")
+    diverged = dataclasses.replace(run, weights=weights)
+    with pytest.raises(net.CheckpointError, match="weights of seed 5 are not finite"):
+        net.save_checkpoint(diverged, tmp_path / "out")
+
+
+def test_weights_of_another_seed_are_found_even_with_a_matching_hash(saved, paper):
+    other = (saved / "seed-5.safetensors").read_bytes()
+    (saved / "seed-2.safetensors").write_bytes(other)
+    _edit_meta(saved, 2, weights_sha256=hashlib.sha256(other).hexdigest())
+    with pytest.raises(net.CheckpointError, match="the weights belong to another checkpoint"):
+        net.load_checkpoint(saved, paper, 2)
