@@ -3,7 +3,7 @@
 Coordinates are the world's, in metres: the robot sits at the origin facing +x, +y is its left,
 z is up. A scene file gives any subset of the fields below; the rest keep their defaults::
 
-    table: {height: 0.55, near_edge: 0.12, size: [0.5, 0.8]}
+    table: {height: 0.55, near_edge: 0.12, size: [0.5, 0.8], thickness: 0.03}
     object:
       shape: cube            # cube, sphere or cylinder
       size: 0.05             # edge or diameter
@@ -13,13 +13,18 @@ z is up. A scene file gives any subset of the fields below; the rest keep their 
       region: {x: [0.24, 0.28], y: [-0.16, -0.10]}   # where a seed may place it
       position: [0.26, -0.13]                       # or exactly here (no randomness)
 
+Every number is finite and physical: the table 0.2 to 1.2 m high, its near edge 0 to 1 m away,
+0.1 to 2 m long and wide, its top at most 0.2 m thick; the object 0.01 to 0.12 m across,
+at most 2 kg, friction 0 to 5, colour channels 0 to 1, and where it may be placed on the table
+top. A key given twice is an error, and every problem is reported at once.
+
 ``object: null`` leaves the table empty. Nothing here imports PyBullet.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 import yaml
@@ -28,19 +33,25 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from sim.errors import SceneError
 
 Pair = tuple[float, float]
+Extent = Annotated[float, Field(ge=0.1, le=2.0)]
+"""A table's length or width: 0.1 to 2 m."""
+Unit = Annotated[float, Field(ge=0.0, le=1.0)]
+"""A colour channel: 0 to 1."""
 
 
 class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
 
 class Table(_Frozen):
     """A table top in front of the robot; its edge nearest the robot is at ``near_edge``."""
 
     height: float = Field(0.55, gt=0.2, lt=1.2, description="top surface above the floor (m)")
-    near_edge: float = Field(0.12, ge=0.0, description="x of the edge nearest the robot (m)")
-    size: Pair = Field((0.5, 0.8), description="extent along x and y (m)")
-    thickness: float = Field(0.03, gt=0.0)
+    near_edge: float = Field(
+        0.12, ge=0.0, le=1.0, description="x of the edge nearest the robot (m)"
+    )
+    size: tuple[Extent, Extent] = Field((0.5, 0.8), description="extent along x and y (m)")
+    thickness: float = Field(0.03, gt=0.0, le=0.2, description="of the top slab (m)")
 
     @property
     def centre(self) -> tuple[float, float, float]:
@@ -75,8 +86,10 @@ class SceneObject(_Frozen):
     shape: Literal["cube", "sphere", "cylinder"] = "cube"
     size: float = Field(0.05, gt=0.01, le=0.12, description="edge or diameter (m)")
     mass: float = Field(0.1, gt=0.0, le=2.0, description="kg")
-    colour: tuple[float, float, float, float] = (0.85, 0.1, 0.1, 1.0)
-    friction: float = Field(0.8, ge=0.0)
+    colour: tuple[Unit, Unit, Unit, Unit] = Field(
+        (0.85, 0.1, 0.1, 1.0), description="red, green, blue, alpha"
+    )
+    friction: float = Field(0.8, ge=0.0, le=5.0, description="Coulomb coefficient")
     region: Region = Region()
     position: Pair | None = None
 

@@ -1,5 +1,7 @@
 """Scenes as a user writes them: defaults, seeded placement, errors with their line."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -73,3 +75,21 @@ def test_the_simulator_imports_nothing_of_kb():
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     )
     assert result.stdout.strip() == "[]"
+
+
+@pytest.mark.parametrize(
+    ("text", "field"),
+    [
+        ("table: {size: [1e300, 1e300]}\n", "table.size.0"),
+        ("table: {size: [0.5, 0.01]}\n", "table.size.1"),
+        ("table: {near_edge: 50}\n", "table.near_edge"),
+        ("table: {thickness: 3}\n", "table.thickness"),
+        ("object: {mass: .nan}\n", "object.mass"),
+        ("object: {friction: .inf}\n", "object.friction"),
+        ("object: {colour: [2, 0, 0, 1]}\n", "object.colour.0"),
+        ("object: {position: [.nan, 0]}\n", "object.position.0"),
+    ],
+)
+def test_numbers_must_be_finite_and_physical(scene_file, text, field):
+    with pytest.raises(SceneError, match=rf":1: {re.escape(field)}:"):
+        load_scene(scene_file(text))
