@@ -1,6 +1,10 @@
 """Every hyper-parameter of the network and its training, in one pydantic model.
 
-The defaults are the paper's (Sections III.B and IV.A, Table I). A YAML file sets any of them
+The defaults are the paper's where it gives them (Sections III.B and IV.A, Table I). Where it
+is silent (whether earlier words are presented again, how a description's outputs become a
+target, bias units, what the RMSE averages over, what an iteration is, the readout), each
+choice is a named option, so a reading of the paper is a config (``net.readings``); the
+defaults are one reading: no re-presentation, union targets. A YAML file sets any of them
 (``hidden: 12``, ``rehearse: true``); the command line overrides the file.
 """
 
@@ -17,7 +21,9 @@ from groundwork.suggest import closest
 from net.errors import ConfigError
 
 Presentation = Literal["shuffled", "cyclic"]
-Combine = Literal["max", "mean", "sum-clipped"]
+Combine = Literal["max", "mean", "sum-clipped", "steps"]
+Rmse = Literal["units", "words"]
+Iteration = Literal["presentation", "sweep"]
 
 
 class TrainingConfig(BaseModel):
@@ -37,7 +43,12 @@ class TrainingConfig(BaseModel):
     )
     learning_rate: float = Field(0.2, gt=0, description="learning rate (alpha)")
     momentum: float = Field(0.9, ge=0, lt=1, description="momentum (beta)")
-    iterations: int = Field(30_000, ge=1, description="iterations (one pattern each) per level")
+    iterations: int = Field(30_000, ge=1, description="iterations per level (see 'iteration')")
+    iteration: Iteration = Field(
+        "presentation",
+        description="what one iteration is: 'presentation' (one pattern, one update) or "
+        "'sweep' (every pattern of the level once)",
+    )
     presentation: Presentation = Field(
         "shuffled",
         description="order of the patterns: 'shuffled' (every sweep a new random order, per "
@@ -46,12 +57,28 @@ class TrainingConfig(BaseModel):
     combine: Combine = Field(
         "max",
         description="how the outputs of a description's words make the target: 'max' (the "
-        "union of their primitives), 'mean', or 'sum-clipped' (sum, clipped to 1)",
+        "union of their primitives), 'mean', 'sum-clipped' (sum, clipped to 1), or 'steps' "
+        "(no combining: each description word's output is a pattern of its own, trained in "
+        "turn, 'one step for each basic action primitive')",
     )
     rehearse: bool = Field(
         False,
-        description="train each level interleaved with every earlier level's patterns (not in "
-        "the paper)",
+        description="present every earlier level's patterns again, with the targets they were "
+        "learned on, interleaved with each level's own (the paper does not say)",
+    )
+    bias: bool = Field(True, description="bias units on the hidden and output layers")
+    rmse: Rmse = Field(
+        "units",
+        description="what the RMSE averages over: 'units' (the mean over patterns and output "
+        "units) or 'words' (over patterns of each pattern's summed squared error, sqrt(outputs) "
+        "times 'units')",
+    )
+    threshold: float = Field(
+        0.5,
+        gt=0,
+        lt=1,
+        description="readout: an output unit above this is an active primitive (0.25 counts a "
+        "half-on unit, what 'steps' makes of a unit one of two description words has, as on)",
     )
     record_every: int = Field(
         100, ge=1, description="iterations between two points of the RMSE curves"

@@ -8,6 +8,7 @@ model. ``kb``'s expansion only judges the result (``expected_primitives``).
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -18,10 +19,26 @@ COMBINE: dict[Combine, Callable[[np.ndarray], np.ndarray]] = {
     "max": lambda outputs: outputs.max(axis=-2),
     "mean": lambda outputs: outputs.mean(axis=-2),
     "sum-clipped": lambda outputs: np.minimum(outputs.sum(axis=-2), 1.0),
+    "steps": lambda outputs: outputs.mean(axis=-2),
 }
 """How the stored outputs of a description's words, shape (..., words, primitives), become one
 target: ``max`` is the union of their primitives, ``mean`` their average, ``sum-clipped`` their
-sum clipped to 1."""
+sum clipped to 1. ``steps`` trains each stored output as a pattern of its own
+(``level_patterns``); what online learning makes of them, and what judges them, is their
+mean (the least-squares compromise of a word given several targets)."""
+
+
+@dataclass(frozen=True)
+class LevelPatterns:
+    """What one level trains on: ``inputs`` (patterns,) input units and ``targets`` (networks,
+    patterns, primitives); ``words`` (words,) the level's input units and ``combined``
+    (networks, words, primitives) each word's one target (with ``steps``, the mean of its
+    steps' targets; otherwise the word's only pattern)."""
+
+    inputs: np.ndarray
+    targets: np.ndarray
+    words: np.ndarray
+    combined: np.ndarray
 
 
 def ground_directly(base: KnowledgeBase, words: Sequence[str]) -> np.ndarray:
@@ -64,6 +81,41 @@ def transfer_targets(
         parts = [column[base.index(used)] for used in description]
         targets[:, row] = COMBINE[combine](stored[:, parts])
     return targets
+
+
+def level_patterns(
+    base: KnowledgeBase,
+    words: Sequence[str],
+    activate: Callable[[np.ndarray], np.ndarray] | None,
+    combine: Combine = "max",
+    networks: int = 1,
+) -> LevelPatterns:
+    """The patterns of a level: direct grounding when ``activate`` is None (the primitives),
+    grounding transfer otherwise.
+
+    With ``combine: steps`` a word of k description words gives k patterns, one "step for
+    each basic action primitive" (Section IV.A): the word as input, one description word's
+    stored output as target, in description order.
+
+    >>> import kb
+    >>> base = kb.loads("primitives: {GRASP: grasp, STOP: stop}\\nwords: {KEEP: GRASP and STOP}")
+    >>> identity = lambda units: np.eye(2)[None, units]
+    >>> steps = level_patterns(base, ["KEEP"], identity, "steps")
+    >>> steps.inputs.tolist(), steps.targets.tolist(), steps.combined.tolist()
+    ([2, 2], [[[1.0, 0.0], [0.0, 1.0]]], [[[0.5, 0.5]]])
+    """
+    units = np.array([base.index(word) for word in words], dtype=np.int64)
+    if activate is None:
+        direct = ground_directly(base, words)
+        targets = np.ascontiguousarray(np.broadcast_to(direct, (networks, *direct.shape)))
+        return LevelPatterns(units, targets, units, targets)
+    combined = transfer_targets(base, words, activate, combine)
+    if combine != "steps":
+        return LevelPatterns(units, combined, units, combined)
+    described = [base[word].description for word in words]
+    inputs = np.repeat(units, [len(description) for description in described])
+    used = np.array([base.index(name) for d in described for name in d], dtype=np.int64)
+    return LevelPatterns(inputs, activate(used), units, combined)
 
 
 def expected_primitives(base: KnowledgeBase, words: Sequence[str]) -> np.ndarray:

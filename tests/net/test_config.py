@@ -35,7 +35,7 @@ def test_an_empty_file_is_the_defaults(tmp_path):
     [
         ("hidden: 8\nmomentun: 0.5\n", r":2: unknown key 'momentun'; did you mean 'momentum'\?"),
         ("momentum: 1.5\n", r":1: momentum: Input should be less than 1; momentum is the momentum"),
-        ("combine: product\n", r":1: combine: Input should be 'max', 'mean' or 'sum-clipped'"),
+        ("combine: product\n", r":1: combine: Input should be 'max', 'mean', 'sum-clipped' or 'steps'"),
         ("hidden: [8\n", r":2: not valid YAML"),
         ("- hidden\n", r":1: a config is a mapping"),
     ],
