@@ -11,9 +11,8 @@ from kb.knowledge import KnowledgeBase, Level
 from net import kernel
 from net.config import TrainingConfig
 from net.engine import Networks
-from net.model import ACTIVE_THRESHOLD
 from net.results import LevelResult, TrainingRun
-from net.transfer import expected_primitives, ground_directly, transfer_targets
+from net.transfer import expected_primitives, level_patterns
 
 CHUNK = 4096
 """Iterations run between two calls back to Python (progress, nothing else: the result does not
@@ -47,10 +46,10 @@ def train(
     """Train one network per seed through the curriculum ``base.levels``, level by level.
 
     BG trains each primitive on its own output unit. Each higher level first forwards its
-    words' description words, learning off, and combines their outputs into the targets
-    (``config.combine``), then trains the words on them for ``config.iterations``; with
-    ``config.rehearse`` the earlier levels' patterns are interleaved. The momentum starts from
-    rest at each level.
+    words' description words, learning off, and makes the targets of their outputs
+    (``config.combine``; with ``steps`` each description word's output is a pattern of its
+    own), then trains the words on them for ``config.iterations``; with ``config.rehearse`` the
+    earlier levels' patterns are interleaved. The momentum starts from rest at each level.
 
     >>> import kb
     >>> base = kb.loads("primitives: {GRASP: grasp, STOP: stop}\\nwords: {KEEP: GRASP and STOP}")
@@ -63,26 +62,39 @@ def train(
     config = config or TrainingConfig()
     words = base.names
     primitives = tuple(word.name for word in base.primitives)
-    nets = Networks(seeds, len(words), len(primitives), config)
+    counts = [_pattern_count(base, level, config) for level in base.levels]
+    longest = _presentations(config, sum(counts) if config.rehearse else max(counts))
+    nets = Networks(seeds, len(words), len(primitives), config, steps=longest)
     learned: list[Patterns] = []
     expected: list[np.ndarray] = []  # per level: the output units its words should activate
+    units: list[np.ndarray] = []  # per level: its words' input units
     results: list[LevelResult] = []
     for level in base.levels:
         nets.restart()
-        targets = _targets(base, level, nets)
+        made = level_patterns(
+            base,
+            level.words,
+            None if level.index == 0 else nets.activations,
+            config.combine,
+            len(nets),
+        )
         expected.append(expected_primitives(base, level.words))
-        learned.append(Patterns(np.array([base.index(w) for w in level.words]), targets))
+        units.append(made.words)
+        learned.append(Patterns(made.inputs, made.targets))
         training = Patterns.join(learned) if config.rehearse else learned[-1]
-        probes = _probes(learned, config.record_every)
+        total = _presentations(config, len(training.inputs))
+        every = _presentations(config, len(training.inputs), config.record_every)
+        probes = _probes(learned, every)
         iterations = np.arange(0, config.iterations + 1, config.record_every)
         curves = np.empty((len(nets), len(learned), len(iterations)))
         curves[:, :, 0] = nets.probe(probes)
         sweeps = nets.sweeps(len(training.inputs))
-        for start in range(0, config.iterations, CHUNK):
-            steps = min(CHUNK, config.iterations - start)
+        for start in range(0, total, CHUNK):
+            steps = min(CHUNK, total - start)
             nets.train(training.inputs, training.targets, sweeps.take(steps), probes, curves)
             if progress:
                 progress(steps)
+        outputs = nets.activations(made.words)
         results.append(
             LevelResult(
                 level=level,
@@ -90,10 +102,13 @@ def train(
                 curves=curves,
                 retention=nets.probe(probes),
                 exact=tuple(
-                    _grounded_exactly(nets, part.inputs, should)
-                    for part, should in zip(learned, expected, strict=True)
+                    _grounded_exactly(nets, part, should, config.threshold)
+                    for part, should in zip(units, expected, strict=True)
                 ),
-                target_exact=((targets > ACTIVE_THRESHOLD) == expected[-1]).all(axis=2),
+                target_exact=((made.combined > config.threshold) == expected[-1]).all(axis=2),
+                targets=made.combined,
+                outputs=outputs,
+                hidden=nets.hidden_codes(),
             )
         )
     return TrainingRun(
@@ -107,12 +122,17 @@ def train(
     )
 
 
-def _targets(base: KnowledgeBase, level: Level, nets: Networks) -> np.ndarray:
-    """(networks, words, primitives): direct grounding for BG, grounding transfer above."""
-    if level.index == 0:
-        direct = ground_directly(base, level.words)
-        return np.ascontiguousarray(np.broadcast_to(direct, (len(nets), *direct.shape)))
-    return transfer_targets(base, level.words, nets.activations, nets.config.combine)
+def _pattern_count(base: KnowledgeBase, level: Level, config: TrainingConfig) -> int:
+    """How many patterns ``level`` trains on: a word each, or a word per step with ``steps``."""
+    if level.index == 0 or config.combine != "steps":
+        return len(level.words)
+    return sum(len(base[word].description) for word in level.words)
+
+
+def _presentations(config: TrainingConfig, patterns: int, iterations: int | None = None) -> int:
+    """How many patterns are presented in ``iterations`` (a whole level's by default)."""
+    iterations = config.iterations if iterations is None else iterations
+    return iterations * (patterns if config.iteration == "sweep" else 1)
 
 
 def _probes(learned: Sequence[Patterns], every: int) -> kernel.Probes:
@@ -129,6 +149,8 @@ def _probes(learned: Sequence[Patterns], every: int) -> kernel.Probes:
     )
 
 
-def _grounded_exactly(nets: Networks, units: np.ndarray, expected: np.ndarray) -> np.ndarray:
+def _grounded_exactly(
+    nets: Networks, units: np.ndarray, expected: np.ndarray, threshold: float
+) -> np.ndarray:
     """(networks, words): whether each word's active outputs are exactly its expansion's."""
-    return ((nets.activations(units) > ACTIVE_THRESHOLD) == expected).all(axis=2)
+    return ((nets.activations(units) > threshold) == expected).all(axis=2)

@@ -27,8 +27,14 @@ class Networks:
     """
 
     def __init__(
-        self, seeds: Sequence[int], n_inputs: int, n_outputs: int, config: TrainingConfig
+        self,
+        seeds: Sequence[int],
+        n_inputs: int,
+        n_outputs: int,
+        config: TrainingConfig,
+        steps: int | None = None,
     ) -> None:
+        """``steps``: the most presentations a level will take (``config.iterations`` if None)."""
         self.seeds = tuple(seeds)
         self.config = config
         n, h, r = len(self.seeds), config.hidden, config.init_range
@@ -44,6 +50,9 @@ class Networks:
             hidden_bias[k] = rng.uniform(-r, r, h)
             output_weight[k] = rng.uniform(-r, r, (n_outputs, h)).T
             output_bias[k] = rng.uniform(-r, r, n_outputs)
+        if not config.bias:  # drawn all the same, so the weights do not depend on the option
+            hidden_bias[:] = 0.0
+            output_bias[:] = 0.0
         self.orders = [np.random.default_rng(order) for _, order in streams]
         """Each network's generator for the order of presentation."""
         self.state: kernel.State = (
@@ -59,7 +68,9 @@ class Networks:
         )
         self.clock = 0
         """Steps taken since the momentum last started from rest."""
-        self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
+        self._decay, self._reach = kernel.momentum_tables(
+            config.momentum, config.iterations if steps is None else steps
+        )
 
     def __len__(self) -> int:
         return len(self.seeds)
@@ -83,7 +94,7 @@ class Networks:
         """Present ``order[n, j]`` (an index into ``inputs`` and ``targets[n]``) to network n at
         step j, learning after every pattern; probe the RMSE into ``curves`` on the way."""
         steps = order.shape[1]
-        assert self.clock + steps < len(self._decay), "a level is at most config.iterations"
+        assert self.clock + steps < len(self._decay), "a level is at most the steps given"
         if probes is None or curves is None:
             probes = _NO_PROBES
             curves = np.empty((len(self), 0, 1))
@@ -97,6 +108,7 @@ class Networks:
             cfg.learning_rate,
             cfg.momentum,
             cfg.slope,
+            cfg.bias,
             *self._tables,
             probes,
             curves,
@@ -143,6 +155,13 @@ class Networks:
             "output.weight": self.state[5].transpose(0, 2, 1).copy(),
             "output.bias": self.state[7].copy(),
         }
+
+    def hidden_codes(self) -> np.ndarray:
+        """Every network's hidden activations for every input word, shape (networks, words,
+        hidden)."""
+        weights = self.weights()
+        inputs = weights["hidden.weight"].transpose(0, 2, 1) + weights["hidden.bias"][:, None]
+        return 1.0 / (1.0 + np.exp(-self.config.slope * inputs))
 
     def velocities(self) -> dict[str, np.ndarray]:
         """The current momentum buffers, laid out as ``weights``."""

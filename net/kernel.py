@@ -135,12 +135,14 @@ def train(
     lr: float,
     momentum: float,
     slope: float,
+    bias: bool,
     decay: Array,
     reach: Array,
     probes: Probes,
     curves: Array,
 ) -> None:
-    """Run ``order.shape[1]`` steps of every network, from step ``clock``.
+    """Run ``order.shape[1]`` steps of every network, from step ``clock``; the biases learn
+    only if ``bias`` (otherwise they stay as they are, zero for a network without them).
 
     ``state`` is the nine arrays (weights and velocities, as in the module docstring);
     network n presents pattern p = ``order[n, j]`` at step ``clock + j``: the word
@@ -181,14 +183,16 @@ def train(
                     v = momentum * v2[a, o] + hidden[a] * delta_out[o]
                     v2[a, o] = v
                     w2[a, o] -= lr * v
-            for o in range(n_out):
-                v = momentum * u2[o] + delta_out[o]
-                u2[o] = v
-                b2[o] -= lr * v
+            if bias:
+                for o in range(n_out):
+                    v = momentum * u2[o] + delta_out[o]
+                    u2[o] = v
+                    b2[o] -= lr * v
+                for a in range(n_hidden):
+                    v = momentum * u1[a] + delta_hidden[a]
+                    u1[a] = v
+                    b1[a] -= lr * v
             for a in range(n_hidden):
-                v = momentum * u1[a] + delta_hidden[a]
-                u1[a] = v
-                b1[a] -= lr * v
                 v = momentum * v1[word, a] + delta_hidden[a]
                 v1[word, a] = v
                 w1[word, a] -= lr * v

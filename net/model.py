@@ -12,7 +12,8 @@ from kb.errors import UnknownWordError
 from net.config import TrainingConfig
 
 ACTIVE_THRESHOLD = 0.5
-"""An output unit above this is a primitive the word means (and the robot runs)."""
+"""By default (``TrainingConfig.threshold``), an output unit above this is a primitive the word
+means (and the robot runs)."""
 
 
 class GroundedNet(nn.Module):
@@ -83,7 +84,7 @@ class GroundedNet(nn.Module):
         return dict(zip(self.primitives, values, strict=True))
 
     def active_primitives(self, word: str) -> tuple[str, ...]:
-        """The primitives whose output is above ``ACTIVE_THRESHOLD``, in output order."""
-        return tuple(
-            name for name, value in self.activate(word).items() if value > ACTIVE_THRESHOLD
-        )
+        """The primitives whose output is above the readout threshold (``config.threshold``), in
+        output order."""
+        threshold = self.config.threshold
+        return tuple(name for name, value in self.activate(word).items() if value > threshold)

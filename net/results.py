@@ -34,7 +34,15 @@ class LevelResult:
     end of this stage are exactly the primitives of the word's symbolic expansion."""
     target_exact: np.ndarray
     """(seeds, words): whether the target each word was trained on had exactly its expansion's
-    primitives above 0.5 (always so for BG; grounding transfer can blur it)."""
+    primitives above the readout threshold (always so for BG; grounding transfer can blur it)."""
+    targets: np.ndarray
+    """(seeds, words, primitives): each word's target (with ``combine: steps``, the mean of its
+    steps' targets)."""
+    outputs: np.ndarray
+    """(seeds, words, primitives): this level's words' outputs at the end of its stage."""
+    hidden: np.ndarray
+    """(seeds, every word of the lexicon, hidden units): each input word's hidden code at the
+    end of this stage (its hidden activations)."""
 
     @property
     def name(self) -> str:

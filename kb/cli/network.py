@@ -169,7 +169,7 @@ def activate(
                 "word": word,
                 "level": kb.level_name(base.level_of(word)),
                 "seed": model.seed,
-                "threshold": net.ACTIVE_THRESHOLD,
+                "threshold": model.config.threshold,
                 "activations": activations,
                 "active": list(active),
                 "expansion": list(expansion.primitives),
@@ -182,7 +182,7 @@ def activate(
     width = max(map(len, activations))
     for name, value in activations.items():
         bar = "█" * round(20 * value)
-        mark = "  active" if value > net.ACTIVE_THRESHOLD else ""
+        mark = "  active" if value > model.config.threshold else ""
         click.echo(f"  {name:<{width}}  {value:.4f}  {bar:<20}{mark}")
     click.echo(f"active:    {' '.join(active) or '(none)'}")
     click.echo(f"expansion: {' '.join(expansion.primitives)}")
