@@ -1,0 +1,492 @@
+"""The strict YAML reader every user-written file goes through (lexicons, scenes, configs).
+
+libyaml's event stream is composed into small nodes that know their 1-based line and column.
+Nothing is constructed by YAML's own rules unless asked (``to_python``), so ``NO`` stays text;
+tags, anchors and aliases are refused (``!!null pull`` cannot silently mean "no value", an
+alias cannot multiply a small file into a huge one), nesting is bounded, and every problem is
+collected as a ``Problem`` instead of stopping at the first. A syntax error is placed on the
+line where the mistake is (a key without its ``:`` is reported on its own line, not on the
+next), and the rest of the file is still read where a repair of that line lets the parser go on.
+
+The API, smallest first::
+
+    root, problems = parse(text)              # Node | None, list[Problem]
+    items = fields(root, ("a", "b"), "the top level", problems)   # fixed keys: unknown
+                                              # (did-you-mean), repeated and non-text keys
+    root, problems = read(path)               # the same for a file, read safely
+
+``groundwork.yamlmodel`` turns the nodes into plain data and pydantic models
+(``load_model(path, Model)``: the file as a model, or a ``YamlError`` listing every problem).
+
+>>> root, problems = parse("size: [1, 2]\\nname: table\\n")
+>>> [key.value for key, _ in root.items], problems
+(['size', 'name'], [])
+>>> _, problems = parse("a: 1\\nb: !!str 2\\n")
+>>> print(problems[0])
+2:4: the tag '!!str' is not allowed here
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+from enum import StrEnum
+from pathlib import Path
+
+import yaml
+
+from groundwork.errors import InputError
+from groundwork.files import read_bytes
+from groundwork.suggest import closest
+
+MAX_DEPTH = 64
+"""Nesting deeper than this is refused: no file we read needs a tenth of it."""
+
+MAX_REPAIRS = 10
+"""Syntax errors repaired (and the file read again) before the reader gives up on the rest."""
+
+
+class Kind(StrEnum):
+    """What kind of problem: a reader maps these to its own codes."""
+
+    SYNTAX = "syntax"
+    ENCODING = "encoding"
+    FEATURE = "feature"
+    """A tag, an anchor, an alias or too deep a nesting."""
+    DUPLICATE = "duplicate"
+    UNKNOWN_KEY = "unknown-key"
+    TYPE = "type"
+    VALUE = "value"
+    MISSING = "missing"
+
+
+@dataclass(frozen=True, slots=True)
+class Problem:
+    """One problem at a 1-based line and column, with what to do and related places."""
+
+    kind: Kind
+    line: int
+    column: int
+    message: str
+    hint: str = ""
+    notes: tuple[tuple[int, int, str], ...] = ()
+    """(line, column, message) of related places: the first of two repeated keys."""
+
+    def __str__(self) -> str:
+        return f"{self.line}:{self.column}: {self.message}"
+
+
+def _at(kind: Kind, mark: yaml.Mark, message: str, hint: str = "") -> Problem:
+    """A problem at one of libyaml's (0-based) marks."""
+    return Problem(kind, mark.line + 1, mark.column + 1, message, hint)
+
+
+@dataclass(slots=True, eq=False)
+class Node:
+    """A YAML node and where it starts."""
+
+    line: int
+    column: int
+
+
+@dataclass(slots=True, eq=False)
+class Scalar(Node):
+    """Text as written; ``style`` is '' for plain, "'" or '"' for quoted, '|' or '>' for block."""
+
+    value: str
+    style: str
+    end_line: int
+    end_column: int
+
+    @property
+    def is_null(self) -> bool:
+        """An empty or ``~``/``null`` plain scalar: YAML's "no value"."""
+        return not self.style and self.value in _NULLS
+
+
+@dataclass(slots=True, eq=False)
+class Mapping(Node):
+    """Key-value pairs in the order written (repeats kept: ``fields`` and ``to_python`` say)."""
+
+    items: list[tuple[Node, Node]] = field(default_factory=list)
+    flow: bool = False
+
+
+@dataclass(slots=True, eq=False)
+class Seq(Node):
+    """A list."""
+
+    items: list[Node] = field(default_factory=list)
+    flow: bool = False
+
+
+@dataclass(slots=True, eq=False)
+class Refused(Node):
+    """A node already reported (an alias): readers skip it without a knock-on problem."""
+
+
+_NULLS = frozenset(("", "~", "null", "Null", "NULL"))
+_TAG_SHORT = "tag:yaml.org,2002:"
+
+
+def shape(node: Node) -> str:
+    """What a node is, for messages: 'a mapping', 'a list' or "the text 'x'"."""
+    if isinstance(node, Mapping):
+        return "a mapping"
+    if isinstance(node, Seq):
+        return "a list"
+    if isinstance(node, Scalar):
+        return f"the text {node.value!r}"
+    return "an alias"
+
+
+# -- parsing -------------------------------------------------------------------------------------
+
+
+def decode(data: bytes) -> tuple[str | None, list[Problem]]:
+    """UTF-8 text, or None and the problem naming the line and column of the first bad byte."""
+    try:
+        return data.decode("utf-8"), []
+    except UnicodeDecodeError as error:
+        line = data.count(b"\n", 0, error.start) + 1
+        column = error.start - (data.rfind(b"\n", 0, error.start) + 1) + 1
+        problem = Problem(
+            Kind.ENCODING,
+            line,
+            column,
+            f"the file is not UTF-8 text (byte 0x{data[error.start]:02x})",
+            "save the file as UTF-8",
+        )
+        return None, [problem]
+
+
+@dataclass
+class Parsed:
+    """What ``parse_lines`` gives: the root, the problems, and the lines it had to leave out."""
+
+    root: Node | None
+    problems: list[Problem]
+    skipped: dict[int, str] = field(default_factory=dict)
+    """Line number -> the text of a line a syntax error made the reader leave out."""
+
+
+def parse(text: str, *, max_depth: int = MAX_DEPTH) -> tuple[Node | None, list[Problem]]:
+    """The root node of one YAML document (None if empty or unreadable) and every problem."""
+    parsed = parse_lines(text, max_depth=max_depth)
+    return parsed.root, parsed.problems
+
+
+def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
+    """``parse``, also saying which lines a syntax error made it repair or leave out.
+
+    After a syntax error the mistaken line is repaired (a ``:`` added after a key that lacks
+    it) or blanked, and the text read again, up to ``MAX_REPAIRS`` times; the other problems
+    are those of the last reading.
+
+    >>> parsed = parse_lines("words:\\n  KEEP GRASP\\n  HOLD: GRASP\\n")
+    >>> print(parsed.problems[0])
+    2:3: not valid YAML: this line has no ':' after its key
+    >>> [key.value for key, _ in parsed.root.items[0][1].items]
+    ['KEEP', 'HOLD']
+    """
+    syntax: list[Problem] = []
+    skipped: dict[int, str] = {}
+    lines: list[str] | None = None
+    while True:
+        problems: list[Problem] = []
+        try:
+            root = _compose(yaml.CSafeLoader(text), problems, max_depth)
+            return Parsed(root, syntax + problems, skipped)
+        except yaml.MarkedYAMLError as error:
+            if lines is None:
+                lines = text.split("\n")
+            problem, repaired = _syntax_problem(error, lines)
+        except yaml.YAMLError as error:  # a reader error: a character YAML does not allow
+            position = getattr(error, "position", 0)
+            line = text.count("\n", 0, position) + 1
+            start = text.rfind("\n", 0, position) + 1
+            character = getattr(error, "character", 0)
+            code = f"#x{ord(character) if isinstance(character, str) else character:04x}"
+            problem = Problem(
+                Kind.SYNTAX,
+                line,
+                position - start + 1,
+                f"not valid YAML: the control character {code} is not allowed",
+                'remove it (write it escaped inside double quotes if it is meant: "\\x07")',
+            )
+            lines = text.split("\n")
+            row = lines[line - 1]
+            repaired = row[: position - start] + " " + row[position - start + 1 :]
+        syntax.append(problem)
+        index = problem.line - 1
+        if len(syntax) > MAX_REPAIRS or index >= len(lines) or problem.line in skipped:
+            return Parsed(None, syntax, skipped)
+        skipped[problem.line] = lines[index]
+        lines[index] = repaired if repaired is not None else ""
+        text = "\n".join(lines)
+
+
+def _syntax_problem(error: yaml.MarkedYAMLError, lines: list[str]) -> tuple[Problem, str | None]:
+    """The problem placed on the line of the mistake, and that line repaired if it can be."""
+    context = error.context or ""
+    problem = error.problem or ""
+    mark = error.problem_mark or error.context_mark
+    line, column = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+    what = " ".join(part for part in (context, problem) if part)
+    hint = "check the indentation and the quoting around this position"
+    if context == "while scanning a simple key" and error.context_mark is not None:
+        line, column = error.context_mark.line + 1, error.context_mark.column + 1
+    elif problem == "mapping values are not allowed in this context":
+        previous = _previous_content_line(lines, line - 1)
+        if previous is not None and ":" not in lines[previous]:
+            line = previous + 1
+            column = len(lines[previous]) - len(lines[previous].lstrip()) + 1
+            what = ""
+    elif context.startswith("while parsing a flow") and error.context_mark is not None:
+        line, column = error.context_mark.line + 1, error.context_mark.column + 1
+        closing = "}" if "mapping" in context else "]"
+        hint = f"this bracket is never closed: add '{closing}', or quote text holding ',' or ':'"
+    text = lines[line - 1] if line <= len(lines) else ""
+    repaired = None
+    if text[column - 1 : column] == "\t" or "\t" in text[: len(text) - len(text.lstrip())]:
+        hint = "YAML does not allow tabs for indentation: indent with spaces"
+        repaired = text.replace("\t", "  ")
+    elif "expected a single document" in what:
+        hint = "the file holds one YAML document: remove the second '---'"
+    elif not what or context == "while scanning a simple key":
+        what = "this line has no ':' after its key"
+        hint = "write the key, a colon and a space, then the value: KEY: value"
+        repaired = _add_colon(text)
+    return Problem(Kind.SYNTAX, line, column, f"not valid YAML: {what}", hint), repaired
+
+
+def _previous_content_line(lines: list[str], index: int) -> int | None:
+    """The index of the last line before ``index`` that is neither blank nor a comment."""
+    for previous in range(index - 1, -1, -1):
+        stripped = lines[previous].strip()
+        if stripped and not stripped.startswith("#"):
+            return previous
+    return None
+
+
+def _add_colon(text: str) -> str | None:
+    """``KEY rest`` as ``KEY: rest`` (what a key without its colon almost always meant)."""
+    match = re.match(r"^(\s*)([^\s:#]+)(\s*)(.*)$", text)
+    if not match:
+        return None
+    indent, key, _, rest = match.groups()
+    return f"{indent}{key}: {rest}" if rest else f"{indent}{key}:"
+
+
+def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) -> Node | None:
+    """Nodes from libyaml's events, iteratively; tags, anchors, aliases and depth checked."""
+    get = loader.get_event
+    stack: list[Mapping | Seq] = []
+    keys: list[Node | None] = []  # the key waiting for its value, per open mapping
+    root: Node | None = None
+    documents = 0
+    while True:
+        event = get()
+        kind = type(event)
+        if kind is yaml.ScalarEvent:
+            mark, end = event.start_mark, event.end_mark
+            node: Node = Scalar(
+                mark.line + 1, mark.column + 1, event.value, event.style or "",
+                end.line + 1, end.column + 1,
+            )  # fmt: skip
+            if event.tag is not None or event.anchor is not None:
+                _feature(event, problems)
+        elif kind is yaml.MappingStartEvent or kind is yaml.SequenceStartEvent:
+            mark = event.start_mark
+            collection = (Mapping if kind is yaml.MappingStartEvent else Seq)(
+                mark.line + 1, mark.column + 1, flow=bool(event.flow_style)
+            )
+            if event.tag is not None or event.anchor is not None:
+                _feature(event, problems)
+            if len(stack) >= max_depth:
+                problems.append(
+                    _at(
+                        Kind.FEATURE,
+                        mark,
+                        f"nesting deeper than {max_depth} levels",
+                        "no file of this kind needs it: flatten the structure",
+                    )
+                )
+                return None
+            if stack:
+                _attach(stack, keys, collection)
+            stack.append(collection)
+            keys.append(None)
+            continue
+        elif kind is yaml.MappingEndEvent or kind is yaml.SequenceEndEvent:
+            node = stack.pop()
+            keys.pop()
+            if stack:
+                continue
+            root = node
+            continue
+        elif kind is yaml.AliasEvent:
+            mark = event.start_mark
+            node = Refused(mark.line + 1, mark.column + 1)
+            problems.append(
+                _at(
+                    Kind.FEATURE,
+                    mark,
+                    f"aliases ('*{event.anchor}') are not allowed",
+                    "write the value out where it is needed",
+                )
+            )
+        elif kind is yaml.DocumentStartEvent:
+            documents += 1
+            if documents > 1:
+                mark = event.start_mark
+                problems.append(
+                    _at(
+                        Kind.SYNTAX,
+                        mark,
+                        "not valid YAML: expected a single document in the stream",
+                        "the file holds one YAML document: remove the second '---'",
+                    )
+                )
+                return root
+            continue
+        elif kind is yaml.StreamEndEvent:
+            return root
+        else:  # stream start, document end
+            continue
+        if stack:
+            _attach(stack, keys, node)
+        else:
+            root = node
+
+
+def _attach(stack: list[Mapping | Seq], keys: list[Node | None], node: Node) -> None:
+    top = stack[-1]
+    if isinstance(top, Seq):
+        top.items.append(node)
+    elif keys[-1] is None:
+        keys[-1] = node
+    else:
+        top.items.append((keys[-1], node))  # type: ignore[arg-type]
+        keys[-1] = None
+
+
+def _feature(event: yaml.NodeEvent, problems: list[Problem]) -> None:
+    mark = event.start_mark
+    if event.anchor is not None:
+        problems.append(
+            _at(
+                Kind.FEATURE,
+                mark,
+                f"anchors ('&{event.anchor}') are not allowed",
+                "write the value out where it is needed",
+            )
+        )
+    tag = getattr(event, "tag", None)
+    if tag is not None:
+        shown = "!!" + tag[len(_TAG_SHORT) :] if tag.startswith(_TAG_SHORT) else tag
+        problems.append(
+            _at(
+                Kind.FEATURE,
+                mark,
+                f"the tag {shown!r} is not allowed here",
+                "leave the tag out (quote the value if it must stay text)",
+            )
+        )
+
+
+# -- reading nodes -------------------------------------------------------------------------------
+
+
+def fields(
+    node: Mapping, allowed: Sequence[str], where: str, problems: list[Problem]
+) -> list[tuple[str, Scalar, Node]]:
+    """The (key, key node, value) items of a mapping with fixed keys, in order.
+
+    Unknown keys (with a did-you-mean), keys given twice and keys that are not text are
+    reported and left out.
+    """
+    seen: dict[str, Scalar] = {}
+    items = []
+    for key_node, value in node.items:
+        if not isinstance(key_node, Scalar):
+            if not isinstance(key_node, Refused):
+                problems.append(
+                    Problem(
+                        Kind.TYPE, key_node.line, key_node.column, f"a key in {where} must be text"
+                    )
+                )
+            continue
+        key = key_node.value
+        if key in seen:
+            problems.append(duplicate(key_node, seen[key], where))
+            continue
+        seen[key] = key_node
+        if key not in allowed:
+            problems.append(unknown_key(key_node, allowed, where))
+            continue
+        items.append((key, key_node, value))
+    return items
+
+
+def duplicate(key_node: Scalar, first: Scalar, where: str) -> Problem:
+    """The problem of a key given a second time."""
+    key = key_node.value
+    return Problem(
+        Kind.DUPLICATE,
+        key_node.line,
+        key_node.column,
+        f"{key!r} is given twice in {where}",
+        "merge the two into one",
+        ((first.line, first.column, f"{key!r} first given here"),),
+    )
+
+
+def unknown_key(key_node: Scalar, allowed: Sequence[str], where: str) -> Problem:
+    """The problem of a key that is not one of ``allowed``, with the closest that is."""
+    guess = closest(key_node.value, list(allowed))
+    known = ", ".join(allowed)
+    hint = f"did you mean {guess!r}? ({where} takes {known})" if guess else f"{where} takes {known}"
+    return Problem(
+        Kind.UNKNOWN_KEY,
+        key_node.line,
+        key_node.column,
+        f"unknown key {key_node.value!r} in {where}",
+        hint,
+    )
+
+
+# -- whole files -------------------------------------------------------------------------------
+
+
+class YamlError(InputError):
+    """A file with problems; ``problems`` holds every one, the message lists them all."""
+
+    def __init__(self, path: Path | str, problems: Sequence[Problem]) -> None:
+        first = problems[0]
+        super().__init__(path, first.message, first.line, first.column)
+        self.problems = tuple(problems)
+        self.args = ("\n".join(self.lines()),)
+
+    def lines(self) -> Iterator[str]:
+        """``path:line:col: message`` for each problem, then its hint."""
+        for problem in self.problems:
+            yield f"{self.path}:{problem}"
+            if problem.hint:
+                yield f"    hint: {problem.hint}"
+
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
+def read(path: Path | str, *, max_depth: int = MAX_DEPTH) -> tuple[Node | None, list[Problem]]:
+    """``parse`` of a file read safely (never blocking on a FIFO or device).
+
+    Raises ``InputError`` when the file cannot be read.
+    """
+    data = read_bytes(Path(path))
+    text, problems = decode(data)
+    if text is None:
+        return None, problems
+    return parse(text, max_depth=max_depth)
