@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/lexicon.schema.json
 # The lexicon of Stramandinoli, Cangelosi & Marocco (2011), "Towards the Grounding of Abstract
 # Words: A Neural Network Model for Cognitive Robots", IJCNN 2011.
 #

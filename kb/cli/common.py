@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 import click
+import click.shell_completion
 
 from groundwork import files
 from groundwork.errors import GroundworkError, OutputExistsError
@@ -38,6 +39,27 @@ def format_option(*choices: str, default: str = "text") -> Callable[[F], F]:
 
 
 quiet_option = click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
+
+
+def complete_word(
+    ctx: click.Context, param: click.Parameter, incomplete: str
+) -> list[click.shell_completion.CompletionItem]:
+    """Shell completion of a word name, from the paper's lexicon.
+
+    The shell hands click only the words before the cursor, and a command's WORD comes before
+    its lexicon paths, so the lexicon named on the line is not known yet.
+    """
+    base = load()
+    prefix = incomplete.upper()
+    return [
+        click.shell_completion.CompletionItem(name)
+        for name in base.names
+        if name.startswith(prefix)
+    ]
+
+
+word_argument = click.argument("word", shell_complete=complete_word)
+"""A word of the lexicon, completed by the shell from the lexicon's names."""
 
 
 def write_text(path: Path, text: str) -> None:

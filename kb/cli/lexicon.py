@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from kb.cli.common import echo_json, format_option, load_base, paths_argument
+from kb.cli.common import echo_json, format_option, load_base, paths_argument, word_argument
 from kb.diagnostics import CODES
 from kb.load import read
 from kb.render import to_dot, to_mermaid
@@ -85,7 +85,7 @@ def levels(paths: tuple[Path, ...], output_format: str) -> None:
 
 
 @click.command()
-@click.argument("word")
+@word_argument
 @paths_argument
 @format_option("text", "json")
 def expand(word: str, paths: tuple[Path, ...], output_format: str) -> None:

@@ -25,6 +25,7 @@ from kb.cli.common import (
     load_base,
     paths_argument,
     quiet_option,
+    word_argument,
     write_text,
 )
 from kb.knowledge import KnowledgeBase
@@ -141,7 +142,7 @@ def train(
 
 
 @click.command()
-@click.argument("word")
+@word_argument
 @paths_argument
 @click.option(
     "--checkpoint",

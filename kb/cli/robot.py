@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 import click
 
-from kb.cli.common import echo_json, format_option, load_base, paths_argument
+from kb.cli.common import echo_json, format_option, load_base, paths_argument, word_argument
 from kb.errors import UsageError
 from kb.knowledge import KnowledgeBase
 
@@ -102,7 +102,7 @@ def motor_plan(base: KnowledgeBase, words: tuple[str, ...]) -> list[str]:
 
 
 @click.command()
-@click.argument("word")
+@word_argument
 @paths_argument
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the object's place.")
 @click.option(
