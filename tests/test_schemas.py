@@ -26,7 +26,9 @@ def test_the_shipped_schema_is_what_kb_schema_prints(runner, kind):
     result = runner.invoke(cli, ["schema", kind])
     assert result.exit_code == 0
     shipped = json.loads((ROOT / "schemas" / f"{kind}.schema.json").read_text())
-    assert shipped == json.loads(result.output) == json_schema(kind)
+    assert shipped == json.loads(result.output) == json_schema(kind), (
+        f"schemas/{kind}.schema.json is out of date: kb schema {kind} > schemas/{kind}.schema.json"
+    )
     jsonschema.Draft202012Validator.check_schema(shipped)
 
 
