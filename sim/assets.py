@@ -6,6 +6,11 @@ assumes 1 kg each, and some joint axes are not unit vectors. :func:`prepared_icu
 writes a copy with absolute mesh paths, a negligible inertial on every massless link, unit
 axes and no Gazebo plugins; the copy is keyed by the source's hash and
 :data:`PREPARATION_VERSION`, so it is made once and reused.
+
+Loading is what a run waits for, so the cache also holds what PyBullet would otherwise compute
+at every load: each collision mesh (up to 60,000 vertices of STL) is replaced by its convex
+hull, computed once (PyBullet collides with the convex hull of a mesh anyway, so the shapes
+are the same), and the kinematic twin, which is never drawn, gets a copy without visuals.
 """
 
 from __future__ import annotations
@@ -16,9 +21,11 @@ import os
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
+
 from sim.errors import MissingPackageError, SimError
 
-PREPARATION_VERSION = 1
+PREPARATION_VERSION = 2
 """Bump when the preparation changes: cached files of other versions are then ignored."""
 
 ICUB_MODEL = "iCubGazeboV2_7"
@@ -52,27 +59,80 @@ def icub_source(model: str = ICUB_MODEL) -> tuple[Path, Path]:
     return urdf, Path(icub_models.get_models_path()).parent
 
 
-def prepared_icub_urdf(model: str = ICUB_MODEL) -> Path:
+def prepared_icub_urdf(model: str = ICUB_MODEL, visuals: bool = True) -> Path:
     """The path of ``model``'s URDF prepared for PyBullet, preparing it on first use.
 
-    The file name holds a hash of the source, of where its meshes are and of the preparation
-    version, so an upgraded ``icub-models`` or preparation gets a new file; writing goes
-    through a temporary file and a rename, so concurrent runs never see a partial file.
+    Collision meshes are their convex hulls (cached beside the URDF); ``visuals=False`` gives
+    the copy without visual meshes (for a kinematic twin, which is never drawn). The file name
+    holds a hash of the source, of where its meshes are and of the preparation version, so an
+    upgraded ``icub-models`` or preparation gets a new file; writing goes through a temporary
+    file and a rename, so concurrent runs never see a partial file.
     """
     source, package_root = icub_source(model)
     text = source.read_bytes()
     key = hashlib.sha256(
         text + str(package_root).encode() + f"v{PREPARATION_VERSION}".encode()
     ).hexdigest()[:16]
-    target = cache_dir() / "icub" / f"{model}-{key}.urdf"
+    folder = cache_dir() / "icub"
+    target = folder / f"{model}-{key}{'' if visuals else '-collision'}.urdf"
     if target.is_file():
         return target
-    prepared = prepare_urdf(text.decode(), package_root)
+    root = ET.fromstring(prepare_urdf(text.decode(), package_root))
+    hull_collisions(root, folder / f"hulls-{key}")
+    if not visuals:
+        for link in root.findall("link"):
+            for visual in link.findall("visual"):
+                link.remove(visual)
+    _write_atomically(target, ET.tostring(root, encoding="unicode"))
+    return target
+
+
+def _write_atomically(target: Path, text: str) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     partial = target.with_suffix(f".{os.getpid()}.partial")
-    partial.write_text(prepared, encoding="utf-8")
+    partial.write_text(text, encoding="utf-8")
     partial.replace(target)
-    return target
+
+
+def hull_collisions(root: ET.Element, folder: Path) -> None:
+    """Point every STL collision mesh of the URDF tree ``root`` at its convex hull, an OBJ file
+    in ``folder`` (computed once, kept for the next load)."""
+    for mesh in [mesh for collision in root.iter("collision") for mesh in collision.iter("mesh")]:
+        filename = mesh.get("filename", "")
+        if not filename.lower().endswith(".stl"):
+            continue
+        hull = folder / f"{Path(filename).stem}.obj"
+        if not hull.is_file():
+            _write_atomically(hull, convex_hull_obj(read_stl(Path(filename))))
+        mesh.set("filename", str(hull))
+
+
+def read_stl(path: Path) -> np.ndarray:
+    """The vertices (n, 3) of the triangles of a binary STL file."""
+    data = path.read_bytes()
+    count = int(np.frombuffer(data, dtype="<u4", count=1, offset=80)[0])
+    record = np.dtype([("normal", "<f4", 3), ("vertices", "<f4", (3, 3)), ("extra", "<u2")])
+    triangles = np.frombuffer(data, dtype=record, count=count, offset=84)
+    return triangles["vertices"].reshape(-1, 3).astype(float)
+
+
+def convex_hull_obj(points: np.ndarray) -> str:
+    """The convex hull of ``points`` as the text of a Wavefront OBJ file.
+
+    >>> cube = np.array([(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    >>> obj = convex_hull_obj(np.vstack([cube, [(0.5, 0.5, 0.5)]]))
+    >>> obj.count("v "), obj.count("f ")
+    (8, 12)
+    """
+    from scipy.spatial import ConvexHull
+
+    hull = ConvexHull(points)
+    used = np.unique(hull.simplices)
+    number = np.zeros(len(points), dtype=int)
+    number[used] = np.arange(1, len(used) + 1)
+    lines = [f"v {x:.9g} {y:.9g} {z:.9g}" for x, y, z in points[used]]
+    lines += [f"f {a} {b} {c}" for a, b, c in number[hull.simplices]]
+    return "\n".join(lines) + "\n"
 
 
 def prepare_urdf(text: str, package_root: Path) -> str:
