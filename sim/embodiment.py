@@ -19,6 +19,7 @@ import numpy as np
 from sim.face import Face
 from sim.kinematics import Kinematics, Pose
 from sim.motion import JointMove, Motion
+from sim.scene import Scene
 from sim.world import World
 
 LINE_STEP = 0.01
@@ -80,6 +81,7 @@ class Embodiment(ABC):
             self.targets[self.index[name]] = value
         for joint, value in zip(self.movable, self.targets, strict=True):
             self.client.resetJointState(self.body, int(joint), float(value))
+        self.home_targets = self.targets.copy()
         self.forces = self._forces()
         self.arm = np.array([self.index[name] for name in self.arm_joints()])
         self.kinematics = self._kinematics()
@@ -154,6 +156,21 @@ class Embodiment(ABC):
     def hand_note(self) -> str:
         """What the hand programs' outcome should add about how the hand works (may be empty)."""
         return ""
+
+    def _let_go(self) -> None:
+        """Drop whatever holds the object other than contact (a constraint): a new episode
+        starts with nothing in hand."""
+
+    def restart(self, scene: Scene, object_start: tuple[float, float] | None) -> None:
+        """Start a new episode in the same world: the world back to its remembered state with
+        ``scene``'s object at ``object_start``, the robot at home, the face neutral; the
+        episode then runs exactly as in a newly built world."""
+        self._let_go()
+        self.world.restart(scene, object_start)
+        self.targets = self.home_targets.copy()
+        self.kinematics.set_object(scene)
+        self.face.reset()
+        self.apply()
 
     # Shared machinery.
 
