@@ -90,6 +90,11 @@ class Face:
         self.expression = EXPRESSIONS[program]
         self.follow()
 
+    def reset(self) -> None:
+        """Back to the neutral expression, as at the start."""
+        self.expression = "neu"
+        self.follow()
+
     def follow(self) -> None:
         """Put the shown marker on the face where the link is now, the others out of sight."""
         position, orientation = self.place()

@@ -104,7 +104,7 @@ class ICub(Embodiment):
         damping[self.index["torso_roll"]] = 0.5
         damping[self.index["torso_yaw"]] = 0.5
         twin = Kinematics(
-            str(prepared_icub_urdf()),
+            str(prepared_icub_urdf(visuals=False)),
             self._base(),
             self.client.URDF_MERGE_FIXED_LINKS,
             int(self.movable[self.index["r_wrist_yaw"]]),
@@ -168,6 +168,9 @@ class ICub(Embodiment):
 
     def close_hand(self) -> list[Motion]:
         return [Instant("close the hand", self._close)]
+
+    def _let_go(self) -> None:
+        self._open()
 
     def _open(self) -> None:
         if self.grip is not None:

@@ -91,6 +91,12 @@ class Kinematics:
     def add_obstacles(self, scene: Scene) -> None:
         """Copy the scene's table (and its object, if any) into the twin, for ``contacts``."""
         self.obstacles["table"] = build_table(self.client, scene)
+        self.set_object(scene)
+
+    def set_object(self, scene: Scene) -> None:
+        """Make the twin's object the one of ``scene`` (none if it has none)."""
+        if "object" in self.obstacles:
+            self.client.removeBody(self.obstacles.pop("object"))
         if scene.object is not None:
             self.obstacles["object"] = build_object(self.client, scene, (0.0, 0.0))
 

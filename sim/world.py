@@ -23,7 +23,9 @@ class World:
     """A PyBullet client holding the floor, a table and the scene's object.
 
     ``object_start`` is the object's (x, y) on the table: drawn by the caller from a seeded
-    generator, so the same seed builds the same world.
+    generator, so the same seed builds the same world. A world can be used for many episodes:
+    :meth:`remember` keeps its state (bodies, joints, contacts) once the robot is loaded, and
+    :meth:`restart` returns to it with a new object, exactly as if everything was built anew.
     """
 
     def __init__(
@@ -41,6 +43,26 @@ class World:
         self.floor = self.client.loadURDF("plane.urdf")
         self.table = build_table(self.client, scene)
         self.object: int | None = None
+        self._remembered: int | None = None
+        if scene.object is not None and object_start is not None:
+            self.object = build_object(self.client, scene, object_start)
+
+    def remember(self) -> None:
+        """Keep the state now, without the object, as the start of every :meth:`restart`."""
+        assert self.object is None, "remember the world before the object is placed"
+        self._remembered = self.client.saveState()
+
+    def restart(self, scene: Scene, object_start: tuple[float, float] | None) -> None:
+        """Back to the remembered state, clock at 0, with ``scene``'s object at ``object_start``
+        (built last, as in a new world). The table must be the one the world was built with."""
+        assert self._remembered is not None, "restart needs a remembered state"
+        assert scene.table == self.scene.table, "a world keeps its table"
+        if self.object is not None:
+            self.client.removeBody(self.object)
+            self.object = None
+        self.client.restoreState(self._remembered)
+        self.scene = scene
+        self.steps = 0
         if scene.object is not None and object_start is not None:
             self.object = build_object(self.client, scene, object_start)
 
