@@ -17,6 +17,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from sim.face import Face
+from sim.gaze import Gaze
 from sim.kinematics import Kinematics, Pose
 from sim.motion import JointMove, Motion
 from sim.scene import Scene
@@ -87,6 +88,7 @@ class Embodiment(ABC):
         self.kinematics = self._kinematics()
         self.kinematics.add_obstacles(world.scene)
         self.face = self._face()
+        self.gaze = Gaze(self, self.head_joints(), self.trunk_joints())
         self.apply()
 
     # What each embodiment provides.
@@ -152,6 +154,14 @@ class Embodiment(ABC):
     def grasp_descent(self, half: float) -> tuple[float, Callable[[], bool] | None]:
         """How far below the top of an object of half-size ``half`` the hand's lowest point
         goes down to grasp it, and the condition that stops the descent early (if any)."""
+
+    def head_joints(self) -> tuple[str, ...]:
+        """The neck joints that turn the face (pitch, then yaw); none if the face is fixed."""
+        return ()
+
+    def trunk_joints(self) -> tuple[str, ...]:
+        """Joints that straighten the trunk when the neck alone cannot turn the face enough."""
+        return ()
 
     def hand_note(self) -> str:
         """What the hand programs' outcome should add about how the hand works (may be empty)."""
