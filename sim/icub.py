@@ -135,6 +135,12 @@ class ICub(Embodiment):
     def arm_joints(self) -> tuple[str, ...]:
         return _ARM
 
+    def head_joints(self) -> tuple[str, ...]:
+        return ("neck_pitch", "neck_yaw")
+
+    def trunk_joints(self) -> tuple[str, ...]:
+        return ("torso_pitch",)
+
     def hand_links(self) -> tuple[int, ...]:
         return (int(self.movable[self.index["r_wrist_yaw"]]),)
 
