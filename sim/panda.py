@@ -3,7 +3,7 @@
 Its grasp is physical: the two fingers close on the object with a bounded force and hold it
 by friction alone, so GRASP, PUSH or PULL with the object in hand and RELEASE run on contact
 mechanics rather than on a constraint. It has no face: its expressions are the LED markers
-of :mod:`sim.face` on a small panel on its base.
+of :mod:`sim.face` on a panel on a post beside its base, turned to the viewer.
 """
 
 from __future__ import annotations
@@ -32,6 +32,10 @@ FINGER_FORCE = 40.0
 FINGER_SPEED = 0.1
 """m/s of the fingers."""
 FINGER_FRICTION = 1.2
+PANEL_SIDE = 0.28
+"""m to the robot's left of the base where the panel of the face stands."""
+PANEL_HEIGHT = 0.22
+"""m above the table top of the panel's centre."""
 
 _HOME = {
     "panda_joint1": 0.0, "panda_joint2": -0.3, "panda_joint3": 0.0, "panda_joint4": -2.2,
@@ -100,8 +104,27 @@ class Panda(Embodiment):
         )
 
     def _face(self) -> Face:
-        # A panel of LEDs on the front of the base, facing the table.
-        offset = ((0.11, 0.0, 0.07), self.client.getQuaternionFromEuler((0.0, 0.0, 0.0)))
+        # A panel of LEDs on a post beside the base, turned to the viewer, where the arm,
+        # working in front of the base, does not hide it.
+        pybullet = import_pybullet()
+        height = self.world.scene.table.height
+        centre = np.array([BASE[0] - 0.02, BASE[1] + PANEL_SIDE, height + PANEL_HEIGHT])
+        towards = np.asarray(self.world.scene.viewer) - centre
+        yaw = float(np.arctan2(towards[1], towards[0]))
+        pitch = float(np.arctan2(towards[2], np.hypot(towards[0], towards[1])))
+        turn = self.client.getQuaternionFromEuler((0.0, -pitch, yaw))
+        self.client.createMultiBody(
+            baseMass=0,
+            baseVisualShapeIndex=self.client.createVisualShape(
+                pybullet.GEOM_BOX, halfExtents=(0.01, 0.07, 0.06), rgbaColor=(0.1, 0.1, 0.12, 1)
+            ),
+            basePosition=centre.tolist(),
+            baseOrientation=turn,
+        )
+        front = self.client.multiplyTransforms(centre.tolist(), turn, (0.012, 0.0, 0.0), turn)
+        base = self.client.getBasePositionAndOrientation(self.body)
+        inverse = self.client.invertTransform(*base)
+        offset = self.client.multiplyTransforms(inverse[0], inverse[1], front[0], turn)
         return Face(self.client, self.body, -1, offset, scale=1.5)
 
     def _forces(self) -> np.ndarray:
