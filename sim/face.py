@@ -8,19 +8,25 @@ sits on the face, the others are hidden away below the floor.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from sim.camera import Camera
 from sim.physics import import_pybullet
+
+if TYPE_CHECKING:
+    from sim.world import World
 
 EXPRESSIONS: dict[str, str] = {"smile": "hap", "frown": "sad", "neutral": "neu"}
 """Motor program name -> iCub emotion code."""
 
 LED_COLOUR = (0.95, 0.05, 0.05, 1.0)
 HIDDEN = (0.0, 0.0, -5.0)
-SHOWN_TOLERANCE = 0.005
-"""m: a marker this close to its place on the face counts as shown."""
+VIEWER_IMAGE = (320, 240)
+"""Pixels of the image in which the viewer's eye looks for the face."""
+VIEWER_FOV = 20.0
+"""Degrees (vertically) of the viewer's eye, centred on the face."""
 
 # Bars of each expression in the face frame (x out of the face, y to the robot's left, z up):
 # (centre y, centre z, tilt about x in rad). Mouth bars at z < 0, brows above.
@@ -104,11 +110,13 @@ class Face:
             else:
                 self.client.resetBasePositionAndOrientation(marker, HIDDEN, (0, 0, 0, 1))
 
-    def visible(self) -> str | None:
-        """The emotion code whose marker is on the face, as the world shows it (None if none)."""
+    def seen_from(self, world: World, eye: tuple[float, float, float]) -> dict[str, int]:
+        """How many pixels of each expression's marker an eye at ``eye`` sees, looking at the
+        face: the segmentation mask of PyBullet's renderer, so whatever stands between (the
+        head itself when the face is turned away, the arm) hides the face."""
+        self.follow()
         position, _ = self.place()
-        for code, marker in self.markers.items():
-            at = np.array(self.client.getBasePositionAndOrientation(marker)[0])
-            if np.linalg.norm(at - position) < SHOWN_TOLERANCE:
-                return code
-        return None
+        camera = Camera(eye, tuple(position), *VIEWER_IMAGE, fov=VIEWER_FOV)
+        _, segmentation = camera.render(world)
+        bodies = segmentation & ((1 << 24) - 1)
+        return {code: int((bodies == marker).sum()) for code, marker in self.markers.items()}

@@ -132,6 +132,16 @@ class Kinematics:
         )
         return np.array(position), np.array(orientation)
 
+    def link_pose(self, positions: np.ndarray, link: int) -> Pose:
+        """Where the frame of ``link`` (-1: the base) is when the joints are at ``positions``."""
+        self._set(positions)
+        if link < 0:
+            position, orientation = self.client.getBasePositionAndOrientation(self.body)
+        else:
+            state = self.client.getLinkState(self.body, link, computeForwardKinematics=True)
+            position, orientation = state[4], state[5]
+        return np.array(position), np.array(orientation)
+
     def link_target(self, target: Pose) -> Pose:
         """The pose of link ``link`` that puts the tool frame at ``target``."""
         inverse = self.client.invertTransform(self.tool[0], self.tool[1])

@@ -24,6 +24,10 @@ HOLD_TIME = 1.0
 """s STOP keeps the posture."""
 FACE_TIME = 0.5
 """s a face program keeps the expression on before the next action (the LEDs switch at once)."""
+MIN_FACE_PIXELS = 40
+"""Pixels of the expression the viewer's eye must see (of about 150 when face to face)."""
+FACING_TOLERANCE = np.radians(20.0)
+"""rad: the face must point at most this far from the viewer's eyes."""
 HAND_TOLERANCE = 0.01
 """m within which MOVE_ARM_AWAY and MOVE_ARM_TOWARD must bring the hand."""
 
@@ -50,16 +54,49 @@ def _expression(name: str) -> Callable[[Embodiment], Program]:
     code = EXPRESSIONS[name]
 
     def program(body: Embodiment) -> Program:
+        viewer = body.world.scene.viewer
+        turn = body.gaze.look_at(viewer, "turn the head to the viewer", trunk=True)
+        failure = yield from perform(turn)
         yield Instant(f"show {code}", lambda: body.face.show(name))
         yield Hold(f"keep showing {code}", FACE_TIME)
-        shown = body.face.visible()
-        if shown != code:
-            return Outcome(False, f"the face shows {shown or 'nothing'}, not {code}")
-        return Outcome(True, f"the face shows {code}")
+        return _face_outcome(body, code, failure)
 
     program.__name__ = name
-    program.__doc__ = f"Show the {name} expression (iCub's emotion code {code!r}) on the face."
+    program.__doc__ = (
+        f"Turn the face to the viewer and show the {name} expression (iCub's emotion code"
+        f" {code!r}): the viewer's eye must see it, and no other, with the face turned to them."
+    )
     return program
+
+
+def _face_outcome(body: Embodiment, code: str, failure: str | None) -> Outcome:
+    viewer = body.world.scene.viewer
+    seen = body.face.seen_from(body.world, viewer)
+    off = body.gaze.error(viewer)
+    measured = {"face_pixels": float(seen[code]), "gaze_error": off}
+    degrees = f"{np.degrees(off):.0f} degrees"
+    if failure:
+        return Outcome(False, failure, measured)
+    others = [other for other, count in seen.items() if other != code and count]
+    if seen[code] < MIN_FACE_PIXELS:
+        return Outcome(
+            False,
+            f"the viewer sees {seen[code]} pixels of {code} (needs {MIN_FACE_PIXELS});"
+            f" the face points {degrees} away from them",
+            measured,
+        )
+    if others:
+        return Outcome(False, f"the viewer sees {' and '.join(others)} besides {code}", measured)
+    if off > FACING_TOLERANCE:
+        return Outcome(
+            False,
+            f"the face points {degrees} away from the viewer"
+            f" (at most {np.degrees(FACING_TOLERANCE):.0f})",
+            measured,
+        )
+    return Outcome(
+        True, f"the viewer sees {code} ({seen[code]} pixels), the face {degrees} off", measured
+    )
 
 
 def move_arm_away(body: Embodiment) -> Program:

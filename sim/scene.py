@@ -12,6 +12,7 @@ z is up. A scene file gives any subset of the fields below; the rest keep their 
       friction: 0.8
       region: {x: [0.24, 0.28], y: [-0.16, -0.10]}   # where a seed may place it
       position: [0.26, -0.13]                       # or exactly here (no randomness)
+    viewer: [1.0, 0.0, 1.05]   # the eyes of the person the robot's face is for
 
 Every number is finite and physical: the table 0.2 to 1.2 m high, its near edge 0 to 1 m away,
 0.1 to 2 m long and wide, its top at most 0.2 m thick; the object 0.01 to 0.12 m across,
@@ -109,10 +110,13 @@ class SceneObject(_Frozen):
 
 
 class Scene(_Frozen):
-    """A table and at most one object."""
+    """A table, at most one object, and the person across the table the robot's face is for."""
 
     table: Table = Table()
     object: SceneObject | None = SceneObject()
+    viewer: tuple[float, float, float] = Field(
+        (1.0, 0.0, 1.05), description="the eyes of the person across the table (m)"
+    )
 
     @model_validator(mode="after")
     def _object_on_table(self) -> Scene:
