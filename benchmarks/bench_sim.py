@@ -21,7 +21,8 @@ import numpy as np
 
 import kb
 from sim.queue import ActionQueue
-from sim.run import ROBOTS, embodiment
+from sim.robots import ROBOTS
+from sim.run import embodiment
 from sim.scene import Scene
 from sim.world import World
 
@@ -57,7 +58,7 @@ def command_time(word: str, robot: str) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--robot", choices=ROBOTS, default="icub")
+    parser.add_argument("--robot", choices=ROBOTS.names(), default="icub")
     parser.add_argument("--words", help="comma-separated words (default: all)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--self-collision", action="store_true")

@@ -4,11 +4,14 @@ the trajectory of the joints, the hand and the object. Plain data; no PyBullet h
 from __future__ import annotations
 
 import csv
+import io
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from groundwork.files import write_text
 
 
 @dataclass(frozen=True)
@@ -59,10 +62,11 @@ class Trajectory:
             header += ["object_x", "object_y", "object_z"]
             columns.append(self.object)
         rows = np.hstack(columns)
-        with path.open("w", newline="", encoding="utf-8") as handle:
-            writer = csv.writer(handle)
-            writer.writerow(header)
-            writer.writerows([f"{value:.6g}" for value in row] for row in rows)
+        text = io.StringIO(newline="")
+        writer = csv.writer(text)
+        writer.writerow(header)
+        writer.writerows([f"{value:.6g}" for value in row] for row in rows)
+        write_text(path, text.getvalue())
 
 
 @dataclass(frozen=True)
@@ -74,6 +78,8 @@ class Episode:
     object_start: tuple[float, float] | None
     actions: tuple[ActionRecord, ...]
     trajectory: Trajectory | None = None
+    files: tuple[Path, ...] = ()
+    """The frames and video written while it ran."""
 
     @property
     def achieved(self) -> bool:

@@ -1,26 +1,126 @@
-"""Run a plan (an ordered list of motor program names) on a simulated body: the one function
-the command line needs.
+"""Run a plan (an ordered list of motor program names) on a simulated body.
+
+:class:`Simulator` loads a robot into a world once and runs any number of episodes on it,
+restoring the world between them (what a sweep such as ``kb evaluate`` needs: loading iCub is
+most of an episode's setup); :func:`simulate` runs one episode in a new simulator.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
+from types import TracebackType
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from sim.episode import Episode
-from sim.errors import SimError, UnknownMotorProgramError
+from sim.episode import ActionRecord, Episode
+from sim.errors import UnknownMotorProgramError
 from sim.names import MOTOR_PROGRAM_NAMES
+from sim.robots import ROBOTS
 from sim.scene import Scene
 
 if TYPE_CHECKING:
     from sim.embodiment import Embodiment
+    from sim.queue import Observer
+    from sim.recording import CameraChoice
     from sim.world import World
 
-ROBOTS = ("icub", "panda")
-"""The embodiments, by name; iCub is the paper's robot."""
+
+class Simulator:
+    """``robot`` (a name of :data:`sim.robots.ROBOTS`) seated at the table of ``scene``.
+
+    Every :meth:`run` starts from the state the world had once the robot was loaded, with the
+    episode's object placed last, so an episode gives the same result, bit for bit, whether it
+    is the first of the simulator or the hundredth. Close it (or use it as a context manager)
+    to release PyBullet.
+    """
+
+    def __init__(
+        self,
+        robot: str = "icub",
+        scene: Scene | None = None,
+        gui: bool = False,
+        self_collision: bool = False,
+    ) -> None:
+        factory = ROBOTS.load(robot)  # an unknown name fails here, before PyBullet starts
+        from sim.world import World
+
+        self.robot = robot
+        self.scene = scene or Scene()
+        self.gui = gui
+        self.world: World = World(self.scene.model_copy(update={"object": None}), None, gui=gui)
+        try:
+            self.body: Embodiment = factory(self.world, self_collision=self_collision)
+        except BaseException:
+            self.world.close()
+            raise
+        self.world.remember()
+
+    def __enter__(self) -> Simulator:
+        return self
+
+    def __exit__(
+        self,
+        kind: type[BaseException] | None,
+        error: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Release the robot's kinematic twin and the world's PyBullet client."""
+        self.body.close()
+        self.world.close()
+
+    def run(
+        self,
+        plan: Sequence[str],
+        seed: int | None = 0,
+        scene: Scene | None = None,
+        stop_on_failure: bool = False,
+        observers: Sequence[Observer] = (),
+        trajectory: bool = False,
+        on_action: Callable[[ActionRecord], None] | None = None,
+    ) -> Episode:
+        """Run ``plan`` with the object of ``scene`` (default: the simulator's) placed by
+        ``numpy.random.default_rng(seed)`` (``None`` draws fresh entropy).
+
+        ``observers`` see the world after every physics step (cameras, recorders);
+        ``trajectory`` records joints, hand and object; ``on_action`` is called with each
+        action's record as soon as it is over.
+        """
+        check_plan(plan)
+        from sim.queue import ActionQueue
+        from sim.recording import RealTime, TrajectoryRecorder
+
+        scene = scene or self.scene
+        rng = np.random.default_rng(seed)
+        start = scene.object.place(rng) if scene.object is not None else None
+        self.body.restart(scene, start)
+        tracker = TrajectoryRecorder() if trajectory else None
+        watching: list[Observer] = [*observers, *([tracker] if tracker else [])]
+        if self.gui:
+            watching.append(RealTime())
+        queue = ActionQueue(self.world, self.body, watching)
+        for name in plan:
+            queue.push_action(name)
+        records = queue.run(stop_on_failure=stop_on_failure, on_action=on_action)
+        return Episode(
+            robot=self.robot,
+            seed=seed,
+            object_start=start,
+            actions=tuple(records),
+            trajectory=tracker.trajectory() if tracker is not None else None,
+        )
+
+
+def check_plan(plan: Sequence[str]) -> None:
+    """Refuse a plan naming a motor program there is none of, before anything runs."""
+    for name in plan:
+        if name not in MOTOR_PROGRAM_NAMES:
+            raise UnknownMotorProgramError(name, MOTOR_PROGRAM_NAMES)
 
 
 def simulate(
@@ -30,69 +130,46 @@ def simulate(
     scene: Scene | None = None,
     gui: bool = False,
     stop_on_failure: bool = False,
+    camera: CameraChoice = None,
+    size: tuple[int, int] = (640, 480),
     frames: Path | None = None,
     video: Path | None = None,
+    force: bool = False,
     trajectory: bool = False,
     self_collision: bool = False,
+    on_action: Callable[[ActionRecord], None] | None = None,
 ) -> Episode:
     """Run ``plan`` on ``robot`` at the table of ``scene`` and return the episode.
 
     The object's start is drawn from ``numpy.random.default_rng(seed)`` within the scene's
-    region (``seed=None`` draws fresh entropy); the same seed gives the same episode, bit for
-    bit. ``frames`` (a directory) and ``video`` (``.mp4`` or ``.gif``) save what a camera
-    sees; ``trajectory`` records joints, hand and object along the way.
+    region; the same seed gives the same episode, bit for bit. ``frames`` (a directory, refused
+    if it holds anything unless ``force``) and ``video`` (``.mp4`` or ``.gif``) save what
+    ``camera`` sees (the name of a view of :data:`sim.recording.VIEWS`, or an (eye, target)
+    pose) at ``size`` (width, height); ``trajectory`` records joints, hand and object.
 
     >>> episode = simulate(["smile", "stop"], seed=1)
     >>> [(action.name, action.achieved) for action in episode.actions]
     [('smile', True), ('stop', True)]
     """
-    for name in plan:
-        if name not in MOTOR_PROGRAM_NAMES:
-            raise UnknownMotorProgramError(name, MOTOR_PROGRAM_NAMES)
-    if robot not in ROBOTS:
-        raise SimError(f"unknown robot {robot!r}; choose from {', '.join(ROBOTS)}")
-    # Heavy imports here: importing sim (or sim.run) needs no PyBullet.
-    from sim.queue import ActionQueue, Observer
-    from sim.recording import Camera, FrameRecorder, RealTime, TrajectoryRecorder
-    from sim.world import World
+    check_plan(plan)
+    from sim.recording import FrameRecorder
 
-    scene = scene or Scene()
-    rng = np.random.default_rng(seed)
-    start = scene.object.place(rng) if scene.object is not None else None
-    world = World(scene, start, gui=gui)
-    recorder = FrameRecorder(Camera(), frames, video) if frames or video else None
-    tracker = TrajectoryRecorder() if trajectory else None
-    body: Embodiment | None = None
-    try:
-        body = embodiment(robot, world, self_collision)
-        observers: list[Observer] = [o for o in (recorder, tracker) if o is not None]
-        if gui:
-            observers.append(RealTime())
-        queue = ActionQueue(world, body, observers)
-        for name in plan:
-            queue.push_action(name)
-        records = queue.run(stop_on_failure=stop_on_failure)
-    finally:
-        if recorder is not None:
-            recorder.close()
-        if body is not None:
-            body.close()
-        world.close()
-    return Episode(
-        robot=robot,
-        seed=seed,
-        object_start=start,
-        actions=tuple(records),
-        trajectory=tracker.trajectory() if tracker is not None else None,
-    )
+    recording = frames is not None or video is not None
+    recorder = FrameRecorder(camera, frames, video, size=size, force=force) if recording else None
+    with Simulator(robot, scene, gui=gui, self_collision=self_collision) as simulator:
+        if recorder is None:
+            return simulator.run(
+                plan, seed, stop_on_failure=stop_on_failure, trajectory=trajectory,
+                on_action=on_action,
+            )  # fmt: skip
+        with recorder:
+            episode = simulator.run(
+                plan, seed, stop_on_failure=stop_on_failure, observers=[recorder],
+                trajectory=trajectory, on_action=on_action,
+            )  # fmt: skip
+        return replace(episode, files=tuple(recorder.written))
 
 
-def embodiment(robot: str, world: World, self_collision: bool) -> Embodiment:
+def embodiment(robot: str, world: World, self_collision: bool = False) -> Embodiment:
     """The embodiment ``robot`` loaded into ``world``."""
-    if robot == "panda":
-        from sim.panda import Panda
-
-        return Panda(world, self_collision=self_collision)
-    from sim.icub import ICub
-
-    return ICub(world, self_collision=self_collision)
+    return ROBOTS.load(robot)(world, self_collision=self_collision)

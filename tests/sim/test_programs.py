@@ -29,7 +29,7 @@ def test_each_program_achieves_its_outcome_from_home(program):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("robot", ROBOTS)
+@pytest.mark.parametrize("robot", ROBOTS.names())
 @pytest.mark.parametrize("seed", SEEDS)
 @pytest.mark.parametrize("program", MOTOR_PROGRAM_NAMES)
 def test_each_program_achieves_its_outcome_for_five_seeds(program, seed, robot):
@@ -45,7 +45,7 @@ def test_every_word_of_the_paper_runs_with_every_outcome_achieved(word, word_pla
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("robot", ROBOTS)
+@pytest.mark.parametrize("robot", ROBOTS.names())
 @pytest.mark.parametrize("seed", SEEDS)
 @pytest.mark.parametrize("word", WORDS)
 def test_every_word_runs_for_five_seeds_on_both_robots(word, seed, robot, word_plans):
