@@ -169,7 +169,8 @@ class Embodiment(ABC):
 
     def _let_go(self) -> None:
         """Drop whatever holds the object other than contact (a constraint): a new episode
-        starts with nothing in hand."""
+        starts with nothing in hand. Nothing to do for a hand that holds by contact only."""
+        return None
 
     def restart(self, scene: Scene, object_start: tuple[float, float] | None) -> None:
         """Start a new episode in the same world: the world back to its remembered state with
