@@ -108,7 +108,11 @@ def aim(choice: CameraChoice, world: World, body: Embodiment, size: tuple[int, i
     centre, radius = (low + high) / 2, float(np.linalg.norm(high - low)) / 2
     azimuth, elevation = np.radians(_DIRECTIONS[view])
     towards = np.array(
-        [np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth), np.sin(elevation)]
+        [
+            np.cos(elevation) * np.cos(azimuth),
+            np.cos(elevation) * np.sin(azimuth),
+            np.sin(elevation),
+        ]
     )
     vertical = np.radians(_FOV)
     horizontal = 2 * np.arctan(np.tan(vertical / 2) * width / height)

@@ -96,8 +96,7 @@ class Simulator:
         from sim.recording import RealTime, TrajectoryRecorder
 
         scene = scene or self.scene
-        rng = np.random.default_rng(seed)
-        start = scene.object.place(rng) if scene.object is not None else None
+        start = object_start(scene, seed)
         self.body.restart(scene, start)
         tracker = TrajectoryRecorder() if trajectory else None
         watching: list[Observer] = [*observers, *([tracker] if tracker else [])]
@@ -114,6 +113,13 @@ class Simulator:
             actions=tuple(records),
             trajectory=tracker.trajectory() if tracker is not None else None,
         )
+
+
+def object_start(scene: Scene, seed: int | None) -> tuple[float, float] | None:
+    """Where ``seed`` places the object of ``scene`` (None: the table is empty)."""
+    if scene.object is None:
+        return None
+    return scene.object.place(np.random.default_rng(seed))
 
 
 def check_plan(plan: Sequence[str]) -> None:

@@ -3,7 +3,9 @@
 import json
 import os
 
+import numpy as np
 import pytest
+from PIL import Image
 
 from kb.cli import cli
 
@@ -60,15 +62,19 @@ def test_an_unknown_word_is_an_error_with_a_suggestion(runner):
     assert "did you mean 'GRASP'" in result.output
 
 
-def test_frames_video_and_trajectory_are_written(runner, tmp_path):
+def test_frames_video_and_trajectory_are_written_and_each_file_named(runner, tmp_path):
     frames = tmp_path / "frames"
     video = tmp_path / "smile.gif"
     trajectory = tmp_path / "trajectory.csv"
-    args = ["run", "SMILE", "--frames", str(frames), "--video", str(video)]
+    args = ["run", "SMILE", "--frames", str(frames), "--video", str(video), "--size", "160x120"]
     result = runner.invoke(cli, [*args, "--trajectory", str(trajectory)])
     assert result.exit_code == 0, result.output
-    # SMILE shows the face for half a second: frames at 0, 0.1, ..., 0.5 s.
-    assert sorted(p.name for p in frames.iterdir()) == [f"frame_{i:05d}.png" for i in range(6)]
+    pngs = sorted(frames.glob("frame_*.png"))
+    assert [p.name for p in pngs] == [f"frame_{i:05d}.png" for i in range(len(pngs))]
+    assert Image.open(pngs[0]).size == (160, 120)
+    assert (frames / "manifest.json").is_file()  # the directory was written whole
+    wrote = [line.removeprefix("wrote ") for line in result.output.splitlines() if "wrote" in line]
+    assert wrote == [*map(str, pngs), str(video), str(trajectory)]
     assert video.stat().st_size > 0
     header = trajectory.read_text().splitlines()[0].split(",")
     assert header[0] == "time" and "r_elbow" in header and header[-1] == "object_z"
@@ -76,9 +82,57 @@ def test_frames_video_and_trajectory_are_written(runner, tmp_path):
 
 def test_stop_gives_frames_at_the_camera_rate(runner, tmp_path):
     frames = tmp_path / "frames"
-    result = runner.invoke(cli, ["run", "STOP", "--frames", str(frames)])
+    result = runner.invoke(cli, ["run", "STOP", "--frames", str(frames), "--size", "64x48"])
     assert result.exit_code == 0, result.output
     assert len(list(frames.glob("frame_*.png"))) == 11  # 0 to 1 s at 10 frames per second
+
+
+def test_frames_into_a_used_directory_are_refused_unless_forced(runner, tmp_path):
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    (frames / "mine.txt").write_text("keep me")
+    args = ["run", "STOP", "--frames", str(frames), "--size", "64x48"]
+    refused = runner.invoke(cli, args)
+    assert refused.exit_code == 2
+    assert "exists already" in refused.output and "--force" in refused.output
+    assert (frames / "mine.txt").read_text() == "keep me"
+    forced = runner.invoke(cli, [*args, "--force"])
+    assert forced.exit_code == 0, forced.output
+    assert not (frames / "mine.txt").exists() and len(list(frames.glob("frame_*.png"))) == 11
+
+
+def test_an_existing_video_is_refused_before_anything_runs(runner, tmp_path):
+    video = tmp_path / "old.gif"
+    video.write_bytes(b"old")
+    result = runner.invoke(cli, ["run", "STOP", "--video", str(video)])
+    assert result.exit_code == 2 and "exists already" in result.output
+    assert "STOP on" not in result.output
+    assert video.read_bytes() == b"old"
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "message"),
+    [
+        ("--camera", "nowhere", "unknown camera view 'nowhere'"),
+        ("--camera", "1,2:3", "a camera pose is 'ex,ey,ez:tx,ty,tz'"),
+        ("--size", "640", "an image size is WxH"),
+        ("--robot", "nao", "'nao' is not one of 'icub', 'panda'"),
+    ],
+)
+def test_bad_camera_size_and_robot_are_usage_errors(runner, option, value, message):
+    result = runner.invoke(cli, ["run", "SMILE", option, value])
+    assert result.exit_code == 2
+    assert message in result.output
+
+
+def test_a_camera_pose_and_a_named_view_see_different_things(runner, tmp_path):
+    seen = []
+    for camera in ("0.3,-0.9,1.0:0.2,-0.1,0.7", "face"):
+        frames = tmp_path / camera.replace(",", "_").replace(":", "-")
+        args = ["run", "STOP", "--frames", str(frames), "--size", "64x48", "--camera", camera]
+        assert runner.invoke(cli, args).exit_code == 0
+        seen.append(np.asarray(Image.open(frames / "frame_00000.png")))
+    assert not np.array_equal(*seen)
 
 
 def test_gui_without_a_display_is_a_clear_error(runner, monkeypatch):

@@ -1,0 +1,230 @@
+"""Run a word on the simulated robot: the lexicon (or a trained network) gives the plan, the
+robot runs it, every physical outcome is checked.
+
+>>> import kb
+>>> result = run_word(kb.load(), "SMILE", seed=1)
+>>> result.plan.primitives, result.achieved
+(('SMILE',), True)
+>>> [action.name for action in result.episode.actions]
+['smile']
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from groundwork.errors import OutputExistsError, UsageError
+from kb.knowledge import KnowledgeBase
+
+if TYPE_CHECKING:
+    from sim import ActionRecord, Episode, Scene
+    from sim.recording import CameraChoice
+
+
+@dataclass(frozen=True)
+class NetworkPlan:
+    """What a trained network gives for a word, beside the word's symbolic expansion."""
+
+    checkpoint: Path
+    seed: int | None
+    activations: dict[str, float]
+    active: tuple[str, ...]
+    expansion: tuple[str, ...]
+
+    @property
+    def missing(self) -> tuple[str, ...]:
+        """Primitives of the expansion the network leaves out."""
+        return tuple(p for p in dict.fromkeys(self.expansion) if p not in self.active)
+
+    @property
+    def extra(self) -> tuple[str, ...]:
+        """Primitives the network gives that the expansion does not hold."""
+        return tuple(p for p in dict.fromkeys(self.active) if p not in self.expansion)
+
+    def differences(self) -> list[str]:
+        """How the network's plan differs from the symbolic one, in words."""
+        found = []
+        if self.missing:
+            found.append(f"the network leaves out {' '.join(self.missing)}")
+        if self.extra:
+            found.append(f"the network adds {' '.join(self.extra)}")
+        if not found and self.active != self.expansion:
+            found.append("same primitives, in another order or number than the description's")
+        return found
+
+    def as_json(self) -> dict[str, object]:
+        """The comparison as JSON data."""
+        return {
+            "checkpoint": str(self.checkpoint),
+            "seed": self.seed,
+            "activations": self.activations,
+            "active": list(self.active),
+            "expansion": list(self.expansion),
+            "missing": list(self.missing),
+            "extra": list(self.extra),
+            "differences": self.differences(),
+        }
+
+
+@dataclass(frozen=True)
+class WordPlan:
+    """The primitive words the robot runs for ``word``, in order, and the motor program each
+    names; ``network`` is set when a trained network chose them."""
+
+    word: str
+    primitives: tuple[str, ...]
+    motors: tuple[str, ...]
+    network: NetworkPlan | None = None
+
+
+def plan_word(
+    base: KnowledgeBase,
+    word: str,
+    checkpoint: Path | None = None,
+    network_seed: int | None = None,
+) -> WordPlan:
+    """The plan for ``word``: its symbolic expansion, or with ``checkpoint`` what the trained
+    network (seed ``network_seed`` of it) generates for the word, compared with the expansion.
+
+    >>> import kb
+    >>> plan_word(kb.load(), "KEEP").motors
+    ('grasp', 'stop')
+    """
+    expansion = base.expand(word).sequence
+    network = None
+    primitives = expansion
+    if checkpoint is not None:
+        import net
+
+        model = net.load_checkpoint(checkpoint, base, network_seed)
+        primitives = model.active_primitives(word)
+        network = NetworkPlan(
+            checkpoint=checkpoint,
+            seed=model.seed,
+            activations=model.activate(word),
+            active=primitives,
+            expansion=expansion,
+        )
+    return WordPlan(word, primitives, motor_programs(base, primitives), network)
+
+
+def motor_programs(base: KnowledgeBase, primitives: tuple[str, ...]) -> tuple[str, ...]:
+    """The motor program each primitive word names."""
+    motors = []
+    for primitive in primitives:
+        motor = base[primitive].motor
+        if motor is None:
+            raise UsageError(f"primitive {primitive} names no motor program")
+        motors.append(motor)
+    return tuple(motors)
+
+
+def check_outputs(
+    frames: Path | None, video: Path | None, trajectory: Path | None, force: bool
+) -> None:
+    """Refuse, before anything runs, outputs that exist (unless ``force``): a frames directory
+    that holds anything, a video or trajectory file."""
+    if force:
+        return
+    if (
+        frames is not None
+        and frames.exists()
+        and not (frames.is_dir() and not any(frames.iterdir()))
+    ):
+        raise OutputExistsError(frames, "frames directory")
+    for path, kind in ((video, "video"), (trajectory, "trajectory file")):
+        if path is not None and path.exists():
+            raise OutputExistsError(path, kind)
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """A word run on the robot: its plan, the episode, how long it took, what was written."""
+
+    plan: WordPlan
+    episode: Episode
+    wall_time: float
+    files: tuple[Path, ...] = ()
+
+    @property
+    def achieved(self) -> bool:
+        """Every outcome achieved (and, from a network, a plan that is not empty)."""
+        network = self.plan.network
+        return self.episode.achieved and (network is None or bool(network.active))
+
+    def as_json(self) -> dict[str, object]:
+        """The run as JSON data (``kb run --format json``)."""
+        actions = [
+            {"word": primitive, **action.as_json()}
+            for action, primitive in zip(self.episode.actions, self.plan.primitives, strict=True)
+        ]
+        network = self.plan.network
+        return {
+            "word": self.plan.word,
+            "plan": list(self.plan.primitives),
+            **self.episode.as_json(),
+            "actions": actions,
+            "wall_time": round(self.wall_time, 3),
+            "files": [str(path) for path in self.files],
+            **({"network": network.as_json()} if network else {}),
+        }
+
+
+def run_word(
+    base: KnowledgeBase,
+    word: str,
+    robot: str = "icub",
+    seed: int | None = 0,
+    scene: Scene | None = None,
+    checkpoint: Path | None = None,
+    network_seed: int | None = None,
+    stop_on_failure: bool = False,
+    camera: CameraChoice = None,
+    size: tuple[int, int] = (640, 480),
+    frames: Path | None = None,
+    video: Path | None = None,
+    trajectory: Path | None = None,
+    force: bool = False,
+    gui: bool = False,
+    self_collision: bool = False,
+    on_action: Callable[[ActionRecord], None] | None = None,
+) -> RunResult:
+    """Run ``word`` (its expansion, or what the network of ``checkpoint`` generates) on
+    ``robot`` with the object placed by ``seed``, and check every outcome.
+
+    ``frames`` (a directory), ``video`` (.mp4 or .gif) and ``trajectory`` (CSV) are written
+    whole; one that exists is refused unless ``force`` (an empty frames directory counts as
+    new). ``on_action`` gets each action's record as soon as it is over.
+    """
+    import sim
+
+    plan = plan_word(base, word, checkpoint, network_seed)
+    sim.run.check_plan(plan.motors)
+    check_outputs(frames, video, trajectory, force)
+    started = time.perf_counter()
+    episode = sim.simulate(
+        plan.motors,
+        robot=robot,
+        seed=seed,
+        scene=scene,
+        gui=gui,
+        stop_on_failure=stop_on_failure,
+        camera=camera,
+        size=size,
+        frames=frames,
+        video=video,
+        force=force,
+        trajectory=trajectory is not None,
+        self_collision=self_collision,
+        on_action=on_action,
+    )
+    wall = time.perf_counter() - started
+    files = episode.files
+    if trajectory is not None and episode.trajectory is not None:
+        episode.trajectory.write_csv(trajectory)
+        files = (*files, trajectory)
+    return RunResult(plan, episode, wall, files)
