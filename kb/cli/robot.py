@@ -11,7 +11,14 @@ from typing import TYPE_CHECKING
 
 import click
 
-from kb.cli.common import echo_json, format_option, load_base, paths_argument, quiet_option
+from kb.cli.common import (
+    echo_json,
+    format_option,
+    load_base,
+    paths_argument,
+    quiet_option,
+    word_argument,
+)
 from sim.recording import DEFAULT_SIZE, VIEWS, parse_camera, parse_size
 from sim.robots import ROBOTS
 
@@ -35,7 +42,7 @@ scene_option = click.option(
 
 
 @click.command()
-@click.argument("word")
+@word_argument
 @paths_argument
 @click.option(
     "--seed", type=int, default=0, show_default=True, help="Seed of the world (object's place)."
