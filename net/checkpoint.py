@@ -19,11 +19,12 @@ import struct
 from pathlib import Path
 from typing import NoReturn
 
+import numpy as np
 import torch
 from pydantic import BaseModel, ConfigDict, ValidationError
 from safetensors import SafetensorError
+from safetensors.numpy import save as save_arrays
 from safetensors.torch import load as load_tensors
-from safetensors.torch import save as save_tensors
 
 from groundwork.files import read_bytes, write_bytes, write_text
 from kb.knowledge import KnowledgeBase
@@ -102,16 +103,14 @@ def save_checkpoint(run: TrainingRun, directory: Path, *, overwrite: bool = Fals
     written = []
     for k, seed in enumerate(run.seeds):
         weights = f"seed-{seed}.safetensors"
-        tensors = {
-            name: torch.from_numpy(array[k]).contiguous() for name, array in run.weights.items()
-        }
-        if not all(torch.isfinite(tensor).all() for tensor in tensors.values()):
+        arrays = {name: np.ascontiguousarray(array[k]) for name, array in run.weights.items()}
+        if not all(np.isfinite(array).all() for array in arrays.values()):
             raise CheckpointError(
                 directory / weights,
                 f"the weights of seed {seed} are not finite (training diverged)",
                 "train again with a smaller learning rate",
             )
-        data = save_tensors(tensors, metadata=_tag(run.lexicon.content_hash, seed))
+        data = save_arrays(arrays, metadata=_tag(run.lexicon.content_hash, seed))
         try:
             meta = CheckpointMeta(
                 format=FORMAT,
