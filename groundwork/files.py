@@ -29,10 +29,11 @@ import contextlib
 import hashlib
 import json
 import os
+import re
 import shutil
 import stat
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Collection, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,6 +41,9 @@ from groundwork.errors import InputError, OutputError, OutputExistsError
 
 MANIFEST = "manifest.json"
 """The file a complete run directory holds, written last: every other file with its hash."""
+
+_MANIFEST_LIMIT = 64 << 20
+"""The largest manifest read (a million files' names and hashes)."""
 
 _UMASK = os.umask(0)
 os.umask(_UMASK)
@@ -154,19 +158,20 @@ class Manifest:
 def run_directory(path: Path, *, force: bool = False, kind: str = "run") -> Iterator[Path]:
     """Write a directory of results whole: yields a staging directory to fill.
 
-    A lock next to ``path`` refuses a second writer at once; an existing ``path`` is refused
-    unless ``force``, and even then it is replaced only when the new directory is complete
-    (its manifest written), so an interrupted run leaves the old one as it was.
+    A lock next to ``path`` refuses a second writer at once; an existing ``path`` that holds
+    anything is refused unless ``force``, and even then it is replaced only when the new
+    directory is complete (its manifest written), so an interrupted run leaves the old one as
+    it was. What interrupted writers left beside ``path`` is cleared under the lock.
     """
     path = Path(path)
     if path.exists() and not path.is_dir():
         raise OutputError(path, "is a file, not a directory")
-    if path.exists() and not force:
-        raise OutputExistsError(path, kind)
     with _locked(path):
+        if not force and _holds_something(path):
+            raise OutputExistsError(path, kind)
+        _remove_leftovers(path)
         staging = path.parent / f".{path.name}.staging-{os.getpid()}"
         try:
-            shutil.rmtree(staging, ignore_errors=True)
             staging.mkdir(parents=True)
         except OSError as error:
             raise OutputError(path, _reason(error)) from None
@@ -178,10 +183,13 @@ def run_directory(path: Path, *, force: bool = False, kind: str = "run") -> Iter
             shutil.rmtree(staging, ignore_errors=True)
 
 
-def check_complete(path: Path, *, kind: str = "run", verify: bool = False) -> Manifest:
+def check_complete(
+    path: Path, *, kind: str = "run", verify: bool | Collection[str] = False
+) -> Manifest:
     """The manifest of the run directory ``path``; an incomplete or damaged one is refused.
 
-    ``verify`` also checks every file's hash (a bit flip anywhere is then found).
+    ``verify`` also checks the hash of every file (``True``) or of the files named (a flipped
+    bit in them is then found).
     """
     path = Path(path)
     if not path.is_dir():
@@ -194,7 +202,7 @@ def check_complete(path: Path, *, kind: str = "run", verify: bool = False) -> Ma
             " older version); write it again",
         )
     try:
-        data = json.loads(read_text(manifest_path))
+        data = json.loads(read_text(manifest_path, limit=_MANIFEST_LIMIT))
         manifest = Manifest(kind=str(data["kind"]), files=dict(data["files"]))
     except (ValueError, KeyError, TypeError):
         raise InputError(manifest_path, "is not a manifest groundwork wrote") from None
@@ -202,9 +210,40 @@ def check_complete(path: Path, *, kind: str = "run", verify: bool = False) -> Ma
         member = path / name
         if Path(name).is_absolute() or ".." in Path(name).parts or not member.is_file():
             raise InputError(path, f"is an incomplete {kind}: {name} is missing")
-        if verify and _sha256(member) != digest:
+        checked = verify if isinstance(verify, bool) else name in verify
+        if checked and _sha256(member) != digest:
             raise InputError(member, f"does not match the {kind}'s manifest: it was changed")
     return manifest
+
+
+def check_writable(path: Path, *, directory: bool = False) -> None:
+    """Refuse now, before any work, an output ``path`` (a file, or a ``directory`` to fill)
+    that could not be written: a directory where a file is meant or the reverse, a special
+    file, a file on the way, or a place without write permission."""
+    path = Path(path)
+    if path.exists() or path.is_symlink():
+        if directory != path.is_dir():
+            raise OutputError(path, "is a file, not a directory" if directory else "is a directory")
+        if not directory and not path.is_file():
+            raise OutputError(path, "is not a regular file (a pipe, socket or device)")
+    place = path if directory and path.is_dir() else path.parent
+    while not place.exists():
+        place = place.parent
+    if not place.is_dir():
+        raise OutputError(path, f"{place} is a file, not a directory")
+    if not os.access(place, os.W_OK | os.X_OK):
+        raise OutputError(path, f"{place} is not writable (permission denied)")
+
+
+def slug(text: str | None, fallback: str) -> str:
+    """A safe file name from ``text`` (a lexicon's name, say), never a path: letters, digits,
+    ``-``, ``_`` and ``.``, at most 64 of them, not hidden; ``fallback`` if nothing is left.
+
+    >>> slug("../../victim", "lexicon"), slug("My Lexicon 2", "lexicon"), slug("..", "lexicon")
+    ('victim', 'my-lexicon-2', 'lexicon')
+    """
+    cleaned = re.sub(r"[^\w.-]+", "-", (text or "").casefold(), flags=re.ASCII)
+    return cleaned.strip("-._")[:64].strip("-._") or fallback
 
 
 def _write_manifest(staging: Path, kind: str) -> None:
@@ -214,6 +253,22 @@ def _write_manifest(staging: Path, kind: str) -> None:
         if member.is_file()
     }
     write_json(staging / MANIFEST, {"kind": kind, "files": files})
+
+
+def _holds_something(path: Path) -> bool:
+    try:
+        return path.is_dir() and any(path.iterdir())
+    except OSError as error:
+        raise OutputError(path, _reason(error)) from None
+
+
+def _remove_leftovers(path: Path) -> None:
+    """Remove the staging and old directories interrupted writers of ``path`` left (the lock
+    is held, so no live writer owns one)."""
+    prefixes = (f".{path.name}.staging-", f".{path.name}.old-")
+    for sibling in path.parent.iterdir():
+        if sibling.name.startswith(prefixes) and sibling.is_dir():
+            shutil.rmtree(sibling, ignore_errors=True)
 
 
 def _swap(staging: Path, path: Path) -> None:

@@ -99,3 +99,63 @@ def test_a_dead_writers_lock_is_taken_over(tmp_path):
     with files.run_directory(tmp_path / "run") as staging:
         files.write_text(staging / "a", "x")
     assert files.check_complete(tmp_path / "run").files.keys() == {"a"}
+
+
+def test_an_empty_directory_takes_a_run_and_a_killed_writers_leftovers_go(tmp_path):
+    run = tmp_path / "run"
+    run.mkdir()
+    left = tmp_path / ".run.staging-999999999"
+    left.mkdir()
+    (left / "seed-0.json").write_text("half")
+    with files.run_directory(run) as staging:
+        files.write_text(staging / "seed-0.json", "{}")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
+
+
+def test_verifying_named_members_finds_a_change_in_them_only(tmp_path):
+    run = tmp_path / "run"
+    with files.run_directory(run) as staging:
+        files.write_text(staging / "a.json", "{}")
+        files.write_text(staging / "b.json", "{}")
+    (run / "b.json").write_text("{ }")
+    files.check_complete(run, verify=["a.json"])
+    with pytest.raises(InputError, match=r"b\.json: does not match"):
+        files.check_complete(run, verify=["b.json"])
+
+
+@pytest.mark.parametrize(
+    ("make", "directory", "message"),
+    [
+        (lambda d: files.write_text(d / "f", "x") / "out.csv", False, "is a file, not a dir"),
+        (lambda d: files.write_text(d / "f", "x") / "deep" / "out.csv", False, "is a file"),
+        (lambda d: d, False, "is a directory"),
+        (lambda d: files.write_text(d / "frames", "x"), True, "is a file, not a directory"),
+    ],
+)
+def test_an_output_that_cannot_be_written_is_refused_before_the_work(
+    tmp_path, make, directory, message
+):
+    with pytest.raises(OutputError, match=message):
+        files.check_writable(make(tmp_path), directory=directory)
+
+
+def test_a_fifo_is_no_output_file(tmp_path):
+    os.mkfifo(tmp_path / "pipe.csv")
+    with pytest.raises(OutputError, match="not a regular file"):
+        files.check_writable(tmp_path / "pipe.csv")
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only directories")
+def test_a_read_only_directory_is_refused_before_the_work(tmp_path):
+    tmp_path.chmod(0o555)
+    try:
+        with pytest.raises(OutputError, match="not writable"):
+            files.check_writable(tmp_path / "new" / "out.csv")
+    finally:
+        tmp_path.chmod(0o755)
+
+
+def test_writable_places_pass(tmp_path):
+    files.check_writable(tmp_path / "new" / "deeper" / "out.csv")
+    files.check_writable(tmp_path / "frames", directory=True)
+    files.check_writable(files.write_text(tmp_path / "old.csv", "x"))
