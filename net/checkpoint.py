@@ -16,6 +16,7 @@ import json
 import math
 import re
 import struct
+from collections.abc import Iterable
 from pathlib import Path
 from typing import NoReturn
 
@@ -26,7 +27,7 @@ from safetensors import SafetensorError
 from safetensors.numpy import save as save_arrays
 from safetensors.torch import load as load_tensors
 
-from groundwork.files import read_bytes, write_bytes, write_text
+from groundwork import files
 from kb.knowledge import KnowledgeBase
 from net.config import TrainingConfig
 from net.errors import CheckpointError
@@ -36,6 +37,8 @@ from net.results import LevelResult, TrainingRun
 FORMAT = "groundwork-net-checkpoint"
 VERSION = 2
 _NAME = re.compile(r"^seed-(\d+)\.json$")
+KIND = "checkpoint"
+"""What ``groundwork.files`` calls a checkpoint's run directory in its messages."""
 _STRICT = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 _HEADER_LIMIT = 1 << 20
 """The most bytes a safetensors header of ours may take (a few hundred in practice)."""
@@ -90,16 +93,20 @@ class CheckpointMeta(BaseModel):
 
 
 def save_checkpoint(run: TrainingRun, directory: Path, *, overwrite: bool = False) -> list[Path]:
-    """Write every seed of ``run`` into ``directory``; returns the JSON files written.
+    """Write every seed of ``run`` as the run directory ``directory``, whole (see
+    ``groundwork.files.run_directory``); returns the JSON files written.
 
-    A directory that already holds a checkpoint is an error unless ``overwrite``, which first
-    removes the old seeds so none of them lingers beside the new ones.
+    A directory that holds anything is an error unless ``overwrite``; even then the old one is
+    replaced only once the new one is complete, so no old seed lingers beside the new ones.
     """
-    check_output_directory(directory, overwrite=overwrite)
-    directory.mkdir(parents=True, exist_ok=True)
-    for path in _seed_files(directory).values():
-        path.unlink()
-        path.with_suffix(".safetensors").unlink(missing_ok=True)
+    with files.run_directory(directory, force=overwrite, kind=KIND) as staging:
+        write_checkpoint(run, staging)
+    return [directory / f"seed-{seed}.json" for seed in run.seeds]
+
+
+def write_checkpoint(run: TrainingRun, directory: Path) -> list[Path]:
+    """Write every seed of ``run`` into ``directory``, the staging directory of a run directory
+    (which may hold more: a summary, figures); returns the JSON files written."""
     written = []
     for k, seed in enumerate(run.seeds):
         weights = f"seed-{seed}.safetensors"
@@ -134,26 +141,11 @@ def save_checkpoint(run: TrainingRun, directory: Path, *, overwrite: bool = Fals
                 f"the results of seed {seed} are not finite ({_first_problem(error)})",
                 "train again with a smaller learning rate",
             ) from None
-        write_bytes(directory / weights, data)
+        files.write_bytes(directory / weights, data)
         path = directory / f"seed-{seed}.json"
-        write_text(path, meta.model_dump_json(indent=1) + "\n")
+        files.write_text(path, meta.model_dump_json(indent=1) + "\n")
         written.append(path)
     return written
-
-
-def check_output_directory(directory: Path, *, overwrite: bool = False) -> None:
-    """Raise ``CheckpointError`` if ``directory`` cannot take a new checkpoint: it is a file, or
-    it holds a checkpoint already and ``overwrite`` is off (so a long run fails before it
-    starts, not after)."""
-    if directory.exists() and not directory.is_dir():
-        raise CheckpointError(directory, "is a file", "give a directory for the checkpoint")
-    old = _seed_files(directory) if directory.is_dir() else {}
-    if old and not overwrite:
-        raise CheckpointError(
-            directory,
-            f"already holds a checkpoint ({len(old)} seeds)",
-            "choose another output directory, or overwrite it (--force)",
-        )
 
 
 def load_checkpoint(directory: Path, base: KnowledgeBase, seed: int | None = None) -> GroundedNet:
@@ -199,7 +191,7 @@ def _read_weights(
         _damaged(path, f"cannot read the weights ({error.strerror or error})")
     if size > expected:
         _damaged(path, f"the weights file has {size} bytes, more than the network's {expected}")
-    data = read_bytes(path)
+    data = files.read_bytes(path)
     if hashlib.sha256(data).hexdigest() != meta.weights_sha256:
         _damaged(path, "the weights are not the ones written (their SHA-256 differs)")
     found = _header_shapes(path, data, _tag(meta.lexicon.content_hash, meta.seed))
@@ -257,12 +249,13 @@ def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta,
             else "no such checkpoint directory"
         )
         raise CheckpointError(directory, problem, "give the --out directory of kb train")
-    files = _seed_files(directory)
-    if not files:
+    if not _seed_files(directory.iterdir()):
         raise CheckpointError(
             directory, "holds no checkpoint (no seed-K.json)", "train one with kb train --out"
         )
-    seeds = sorted(files)
+    manifest = files.check_complete(directory, kind=KIND)
+    found = _seed_files(directory / name for name in manifest.files)
+    seeds = sorted(found)
     if seed is None and len(seeds) > 1:
         raise CheckpointError(
             directory,
@@ -270,15 +263,16 @@ def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta,
             "choose one (--seed; for kb run, --network-seed)",
         )
     chosen = seeds[0] if seed is None else seed
-    if chosen not in files:
+    if chosen not in found:
         raise CheckpointError(
             directory,
             f"has no seed {chosen}; it holds {_spans(seeds)}",
             "choose one of those (--seed; for kb run, --network-seed)",
         )
-    path = files[chosen]
+    path = found[chosen]
+    files.check_complete(directory, kind=KIND, verify=[path.name])
     try:
-        meta = CheckpointMeta.model_validate_json(read_bytes(path))
+        meta = CheckpointMeta.model_validate_json(files.read_bytes(path))
     except ValidationError as error:
         _damaged(path, _first_problem(error))
     if meta.format != FORMAT or meta.version != VERSION:
@@ -314,9 +308,10 @@ def _level_record(run: TrainingRun, level: LevelResult, k: int) -> LevelRecord:
     )
 
 
-def _seed_files(directory: Path) -> dict[int, Path]:
+def _seed_files(paths: Iterable[Path]) -> dict[int, Path]:
+    """The seed of every ``seed-K.json`` among ``paths``."""
     found = {}
-    for path in directory.glob("seed-*.json"):
+    for path in paths:
         match = _NAME.match(path.name)
         if match:
             found[int(match.group(1))] = path

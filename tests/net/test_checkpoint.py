@@ -11,7 +11,7 @@ import torch
 
 import kb
 import net
-from net.checkpoint import check_output_directory
+from groundwork.errors import InputError, OutputExistsError
 
 
 @pytest.fixture(scope="module")
@@ -106,7 +106,6 @@ def test_a_lexicon_changed_in_content_is_refused_but_glosses_do_not_matter(saved
             "damaged checkpoint: format: Field required",
         ),
         (lambda d: (d / "seed-2.safetensors").write_bytes(b"\x00" * 40), "SHA-256 differs"),
-        (lambda d: (d / "seed-2.safetensors").unlink(), "cannot read the weights"),
         (
             lambda d: (d / "seed-2.safetensors").write_bytes(
                 (d / "seed-5.safetensors").read_bytes()
@@ -121,6 +120,7 @@ def test_a_lexicon_changed_in_content_is_refused_but_glosses_do_not_matter(saved
 )
 def test_a_damaged_checkpoint_is_a_clear_error(saved, paper, damage, message):
     damage(saved)
+    _reseal(saved)  # as if crafted: the manifest agrees with the damage
     with pytest.raises(net.CheckpointError, match=message):
         net.load_checkpoint(saved, paper, 2)
 
@@ -133,13 +133,38 @@ def test_truncated_weights_are_a_clear_error(saved, paper):
 
 
 def test_an_existing_checkpoint_is_not_overwritten_unless_asked(run, saved, paper):
-    with pytest.raises(net.CheckpointError, match=r"already holds a checkpoint \(3 seeds\)"):
+    with pytest.raises(OutputExistsError, match="exists already"):
         net.save_checkpoint(run, saved)
-    with pytest.raises(net.CheckpointError, match="already holds"):
-        check_output_directory(saved)
     smaller = net.train(paper, net.TrainingConfig(iterations=500), seeds=[7])
     net.save_checkpoint(smaller, saved, overwrite=True)
-    assert sorted(p.name for p in saved.iterdir()) == ["seed-7.json", "seed-7.safetensors"]
+    assert sorted(p.name for p in saved.iterdir()) == [
+        "manifest.json",
+        "seed-7.json",
+        "seed-7.safetensors",
+    ]
+
+
+def test_a_changed_json_or_a_missing_file_is_found_by_the_manifest(saved, paper):
+    meta = saved / "seed-2.json"
+    meta.write_text(meta.read_text().replace('"seed": 2', '"seed":  2'))
+    with pytest.raises(InputError, match=r"seed-2\.json: does not match the checkpoint's manifest"):
+        net.load_checkpoint(saved, paper, 2)
+    (saved / "seed-5.safetensors").unlink()
+    with pytest.raises(InputError, match=r"incomplete checkpoint: seed-5\.safetensors is missing"):
+        net.load_checkpoint(saved, paper, 6)
+
+
+def test_an_interrupted_checkpoint_is_refused(saved, paper):
+    (saved / "manifest.json").unlink()
+    with pytest.raises(InputError, match=r"is an incomplete checkpoint: it has no manifest\.json"):
+        net.load_checkpoint(saved, paper, 2)
+
+
+def _reseal(directory):
+    """Make the manifest agree with the files as they are now (what a crafter would do)."""
+    names = sorted(p.name for p in directory.iterdir() if p.name != "manifest.json")
+    hashes = {name: hashlib.sha256((directory / name).read_bytes()).hexdigest() for name in names}
+    (directory / "manifest.json").write_text(json.dumps({"kind": "checkpoint", "files": hashes}))
 
 
 def _rewrite_weights(directory, seed, change):
@@ -160,6 +185,7 @@ def _rewrite_weights(directory, seed, change):
     meta = json.loads(meta_path.read_text())
     meta["weights_sha256"] = hashlib.sha256(new).hexdigest()
     meta_path.write_text(json.dumps(meta))
+    _reseal(directory)
 
 
 def _edit_meta(directory, seed, **changes):
@@ -167,6 +193,7 @@ def _edit_meta(directory, seed, **changes):
     meta = json.loads(path.read_text())
     meta.update(changes)
     path.write_text(json.dumps(meta))
+    _reseal(directory)
 
 
 def test_the_weights_must_be_the_sibling_file_the_json_names(saved, paper, tmp_path):
@@ -251,6 +278,7 @@ def test_non_finite_results_in_the_json_are_refused(saved, paper):
     meta = json.loads(text)
     rmse = json.dumps(meta["levels"][0]["final_rmse"])
     path.write_text(text.replace(f'"final_rmse": {rmse}', '"final_rmse": NaN', 1))
+    _reseal(saved)
     with pytest.raises(net.CheckpointError, match="final_rmse"):
         net.load_checkpoint(saved, paper, 2)
 
