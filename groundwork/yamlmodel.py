@@ -155,23 +155,31 @@ def load_model(path: Path | str, model: type[ModelT], *, max_depth: int = MAX_DE
     """The file at ``path`` as a ``model``, or ``YamlError`` with every problem at its place.
 
     Unknown fields get a did-you-mean from the model's own field names (use
-    ``extra="forbid"``); an empty file is the model's defaults.
+    ``extra="forbid"``); an empty file is the model's defaults. A repeated key is reported
+    together with what is wrong in the values (the first of the two is validated).
     """
     root, problems = read(path, max_depth=max_depth)
-    data = to_python(root, problems) if not problems else None
-    if problems:
-        raise YamlError(path, problems)
-    return validate_model(path, root, data if data is not None else {}, model)
+    data = to_python(root, problems)
+    return validate_model(path, root, data if data is not None else {}, model, problems)
 
 
 def validate_model(
-    path: Path | str, root: Node | None, data: object, model: type[ModelT]
+    path: Path | str,
+    root: Node | None,
+    data: object,
+    model: type[ModelT],
+    problems: Sequence[Problem] = (),
 ) -> ModelT:
-    """``model.model_validate(data)`` with pydantic's errors placed on the nodes of ``root``."""
+    """``model.model_validate(data)`` with pydantic's errors placed on the nodes of ``root``;
+    a ``YamlError`` lists them with the reader's own ``problems``, in the file's order."""
+    found = list(problems)
     try:
-        return model.model_validate(data)
+        result = model.model_validate(data)
     except ValidationError as error:
-        raise YamlError(path, [_placed(root, e, model) for e in error.errors()]) from None
+        found += [_placed(root, e, model) for e in error.errors()]
+    if found:
+        raise YamlError(path, sorted(found, key=lambda problem: (problem.line, problem.column)))
+    return result
 
 
 def _placed(root: Node | None, error: dict, model: type[BaseModel]) -> Problem:

@@ -14,10 +14,10 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from groundwork.suggest import closest
+from groundwork.yamlmodel import to_python, validate_model
+from groundwork.yamlread import Kind, Problem, YamlError, read, shape
 from net.errors import ConfigError
 
 Presentation = Literal["shuffled", "cyclic"]
@@ -34,7 +34,7 @@ class TrainingConfig(BaseModel):
     (8, 0.2, 0.9, 30000, True)
     """
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
     hidden: int = Field(8, ge=1, description="hidden sigmoid units")
     slope: float = Field(1.0, gt=0, description="slope (lambda) of every sigmoid")
@@ -90,58 +90,36 @@ def load_config(
 ) -> TrainingConfig:
     """The config in a YAML file (the paper's defaults if ``path`` is None), then ``overrides``.
 
-    Raises ``ConfigError`` with the file and line of an unknown key or a bad value.
+    The file is read by the strict reader (``groundwork.yamlread``): a repeated key, a tag, an
+    unknown key (with a did-you-mean) or a bad value is a ``YamlError`` listing every problem
+    with its line and column; a bad override is a ``ConfigError``. Every number is finite.
 
     >>> load_config(overrides={"hidden": 12}).hidden
     12
     """
-    values: dict[str, object] = {}
-    lines: dict[str, int] = {}
-    where = str(path) if path else "settings"
+    data: object = {}
+    root = None
+    problems: list[Problem] = []
     if path is not None:
-        values, lines = _read_yaml(path)
-    overrides = overrides or {}
-    values.update(overrides)
+        root, problems = read(path)
+        data = to_python(root, problems) if root is not None else {}
+        if not isinstance(data, dict):
+            known = ", ".join(TrainingConfig.model_fields)
+            problem = f"a config is a mapping of keys to values, not {shape(root)}"
+            hint = f"for example 'hidden: 8'; known keys: {known}"
+            raise YamlError(
+                path, [*problems, Problem(Kind.TYPE, root.line, root.column, problem, hint)]
+            )
+    overrides = dict(overrides or {})
+    from_file = {key: value for key, value in data.items() if key not in overrides}
+    validate_model(path or "settings", root, from_file, TrainingConfig, problems)
     try:
-        return TrainingConfig(**values)
+        return TrainingConfig.model_validate({**from_file, **overrides})
     except ValidationError as error:
         first = error.errors()[0]
         key = str(first["loc"][0]) if first["loc"] else ""
-        from_file = key in lines and key not in overrides
-        at = f"{where}:{lines[key]}" if from_file else "settings" if key in overrides else where
-        if first["type"] == "extra_forbidden":
-            guess = closest(key, list(TrainingConfig.model_fields))
-            hint = f"did you mean {guess!r}?" if guess else f"known keys: {_known_keys()}"
-            raise ConfigError(at, f"unknown key {key!r}", hint) from None
-        raise ConfigError(at, f"{key}: {first['msg']}", f"{key} is the {_meaning(key)}") from None
-
-
-def _read_yaml(path: Path) -> tuple[dict[str, object], dict[str, int]]:
-    """The file's mapping and the line of each key."""
-    try:
-        text = path.read_text(encoding="utf-8")
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-    except OSError as error:
-        raise ConfigError(str(path), f"cannot read the file ({error.strerror or error})") from None
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        at = f"{path}:{mark.line + 1}" if mark else str(path)
-        raise ConfigError(at, "not valid YAML", str(getattr(error, "problem", error))) from None
-    if node is None:
-        return {}, {}
-    if not isinstance(node, yaml.MappingNode):
-        raise ConfigError(
-            f"{path}:{node.start_mark.line + 1}",
-            "a config is a mapping of keys to values",
-            f"for example 'hidden: 8'; known keys: {_known_keys()}",
-        )
-    data = yaml.safe_load(text)
-    lines = {str(key.value): key.start_mark.line + 1 for key, _ in node.value}
-    return {str(key): value for key, value in data.items()}, lines
-
-
-def _known_keys() -> str:
-    return ", ".join(TrainingConfig.model_fields)
+        hint = f"{key} is the {_meaning(key)}"
+        raise ConfigError("settings", f"{key}: {first['msg']}", hint) from None
 
 
 def _meaning(key: str) -> str:

@@ -28,10 +28,9 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from sim.errors import SceneError
+from groundwork.yamlmodel import load_model
 
 Pair = tuple[float, float]
 Extent = Annotated[float, Field(ge=0.1, le=2.0)]
@@ -131,47 +130,10 @@ class Scene(_Frozen):
 
 
 def load_scene(path: Path) -> Scene:
-    """The scene in a YAML file; a ``SceneError`` with the line of the first bad field.
+    """The scene in a YAML file, read by the strict reader (``groundwork.yamlmodel``).
 
-    Raises ``SceneError`` (exit 2) for a missing file, bad YAML or a bad value.
+    Raises ``InputError`` for a file that cannot be read, ``YamlError`` listing every problem
+    with its line and column: bad YAML, a repeated key, a tag, an unknown field (with a
+    did-you-mean), a value out of its range.
     """
-    shown = str(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise SceneError(f"cannot read the scene file: {error.strerror}", shown) from None
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
-    except yaml.MarkedYAMLError as error:
-        line = error.problem_mark.line + 1 if error.problem_mark else None
-        raise SceneError(f"not valid YAML: {error.problem}", shown, line) from None
-    if data is None:
-        return Scene()
-    if not isinstance(data, dict):
-        raise SceneError("a scene file is a mapping (table:, object:)", shown, 1)
-    try:
-        return Scene.model_validate(data)
-    except ValidationError as error:
-        first = error.errors()[0]
-        location = ".".join(str(part) for part in first["loc"]) or "scene"
-        line = _line_of(root, first["loc"])
-        raise SceneError(f"{location}: {first['msg']}", shown, line) from None
-
-
-def _line_of(node: yaml.Node | None, location: tuple[int | str, ...]) -> int | None:
-    """The line of the YAML node at ``location`` (as far down as it exists), 1-based."""
-    line = node.start_mark.line + 1 if node is not None else None
-    for part in location:
-        if isinstance(node, yaml.MappingNode):
-            node = next((value for key, value in node.value if key.value == part), None)
-        elif (
-            isinstance(node, yaml.SequenceNode) and isinstance(part, int) and part < len(node.value)
-        ):
-            node = node.value[part]
-        else:
-            break
-        if node is None:
-            break
-        line = node.start_mark.line + 1
-    return line
+    return load_model(path, Scene)

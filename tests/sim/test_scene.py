@@ -5,7 +5,9 @@ import re
 import numpy as np
 import pytest
 
-from sim import Scene, SceneError, load_scene
+from groundwork.errors import InputError
+from groundwork.yamlread import YamlError
+from sim import Scene, load_scene
 from sim.scene import Region, SceneObject
 
 
@@ -28,25 +30,25 @@ def test_object_null_leaves_the_table_empty(scene_file):
 
 def test_a_bad_value_names_its_field_and_line(scene_file):
     path = scene_file("table:\n  height: 0.55\nobject:\n  shape: cube\n  mass: -1\n")
-    with pytest.raises(SceneError) as caught:
+    with pytest.raises(YamlError) as caught:
         load_scene(path)
-    assert str(caught.value).startswith(f"{path}:5: object.mass:")
+    assert str(caught.value).startswith(f"{path}:5:9: object.mass:")
 
 
 def test_an_unknown_key_is_refused(scene_file):
-    with pytest.raises(SceneError, match=r":2: object.weight: Extra inputs"):
-        load_scene(scene_file("object:\n  weight: 1\n"))
+    with pytest.raises(YamlError, match=r":2:3: unknown key 'mas'\n.*did you mean 'mass'"):
+        load_scene(scene_file("object:\n  mas: 1\n"))
 
 
 def test_bad_yaml_and_missing_file_are_scene_errors(scene_file, tmp_path):
-    with pytest.raises(SceneError, match="not valid YAML"):
+    with pytest.raises(YamlError, match="not valid YAML"):
         load_scene(scene_file("object: [\n"))
-    with pytest.raises(SceneError, match="cannot read"):
+    with pytest.raises(InputError, match="no such file"):
         load_scene(tmp_path / "missing.yaml")
 
 
 def test_a_region_off_the_table_is_refused(scene_file):
-    with pytest.raises(SceneError, match="outside the table top"):
+    with pytest.raises(YamlError, match="outside the table top"):
         load_scene(scene_file("object:\n  region: {x: [0.0, 0.05], y: [-0.1, 0.1]}\n"))
 
 
@@ -91,5 +93,34 @@ def test_the_simulator_imports_nothing_of_kb():
     ],
 )
 def test_numbers_must_be_finite_and_physical(scene_file, text, field):
-    with pytest.raises(SceneError, match=rf":1: {re.escape(field)}:"):
+    with pytest.raises(YamlError, match=rf":1:\d+: {re.escape(field)}:"):
         load_scene(scene_file(text))
+
+
+def test_every_problem_is_reported_at_once_with_its_place(scene_file):
+    text = "table:\n  height: 0.55\n  height: 0.6\nobject:\n  mas: 0.2\n  size: 9\n"
+    with pytest.raises(YamlError) as caught:
+        load_scene(scene_file(text))
+    message = str(caught.value)
+    assert ":3:3: 'height' is given twice" in message
+    assert ":5:3: unknown key 'mas'" in message and "did you mean 'mass'?" in message
+    assert ":6:9: object.size:" in message
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["object: !!python/object:os.system {}\n", "object: &a {mass: 0.2}\ntable: *a\n"],
+)
+def test_tags_anchors_and_aliases_are_refused(scene_file, text):
+    with pytest.raises(YamlError, match="not allowed"):
+        load_scene(scene_file(text))
+
+
+def test_a_fifo_or_a_directory_is_refused_at_once(tmp_path):
+    import os
+
+    os.mkfifo(tmp_path / "scene.yaml")
+    with pytest.raises(InputError, match="not a regular file"):
+        load_scene(tmp_path / "scene.yaml")
+    with pytest.raises(InputError, match="is a directory"):
+        load_scene(tmp_path)
