@@ -6,7 +6,7 @@
 ('GRASP', 'STOP', 'SMILE')
 """
 
-from net.checkpoint import load_checkpoint, save_checkpoint
+from net.checkpoint import load_checkpoint, save_checkpoint, write_checkpoint
 from net.config import TrainingConfig, load_config
 from net.curriculum import train
 from net.errors import CheckpointError, ConfigError
@@ -25,4 +25,5 @@ __all__ = [
     "load_config",
     "save_checkpoint",
     "train",
+    "write_checkpoint",
 ]

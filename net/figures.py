@@ -12,6 +12,7 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from groundwork import files
 from net.results import LevelResult, TrainingRun
 from net.summary import CLAIM_ITERATION, CLAIM_RMSE, paper_rmse
 
@@ -88,7 +89,7 @@ def _finish(axes: Axes, xlabel: str) -> None:
 
 
 def _save(figure: Figure, path: Path) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
     FigureCanvasAgg(figure)
-    figure.savefig(path, dpi=120)
+    with files.atomic_path(path) as temporary:
+        figure.savefig(temporary, dpi=120, format=path.suffix.lstrip(".") or "png")
     return path

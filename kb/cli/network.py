@@ -19,6 +19,9 @@ from tqdm import tqdm
 
 import kb
 import net
+import net.checkpoint
+from groundwork import files
+from groundwork.errors import GroundworkError
 from kb.cli.common import (
     echo_json,
     format_option,
@@ -26,11 +29,9 @@ from kb.cli.common import (
     paths_argument,
     quiet_option,
     word_argument,
-    write_text,
 )
 from kb.knowledge import KnowledgeBase
 from net import report
-from net.checkpoint import check_output_directory
 from net.config import Presentation
 from net.curriculum import Progress
 from net.figures import write_figures
@@ -98,7 +99,8 @@ force_option = click.option(
 @click.option(
     "--out",
     type=click.Path(file_okay=False, path_type=Path),
-    help="Where to write checkpoints, summary.json and figures [default: runs/<lexicon name>].",
+    help="Where to write checkpoints, summary.json and figures, whole [default: "
+    "runs/train-<lexicon name>, the name made a safe file name].",
 )
 @force_option
 @format_option("text", "json")
@@ -122,17 +124,17 @@ def train(
     """
     base = load_base(paths)
     config = net.load_config(config_file, _overrides(settings))
-    out = out or Path("runs") / (base.lexicon.name or "lexicon")
-    check_output_directory(out, overwrite=force)
+    out = out or Path("runs") / f"train-{files.slug(base.lexicon.name, 'lexicon')}"
     seeds = range(first_seed, first_seed + n_seeds)
-    with _progress(len(base.levels) * config.iterations, len(seeds), quiet) as progress:
-        started = time.perf_counter()
-        run = net.train(base, config, seeds, progress)
-        seconds = time.perf_counter() - started
-    summary = {**summarise(run), "seconds": round(seconds, 3)}
-    net.save_checkpoint(run, out, overwrite=force)
-    write_figures(run, out)
-    _write_json(out / "summary.json", summary)
+    with files.run_directory(out, force=force, kind="training run") as staging:
+        with _progress(len(base.levels) * config.iterations, len(seeds), quiet) as progress:
+            started = time.perf_counter()
+            run = net.train(base, config, seeds, progress)
+            seconds = time.perf_counter() - started
+        summary = {**summarise(run), "seconds": round(seconds, 3)}
+        net.write_checkpoint(run, staging)
+        write_figures(run, staging)
+        files.write_json(staging / "summary.json", summary)
     if output_format == "json":
         echo_json(summary)
         return
@@ -232,28 +234,81 @@ def replicate(
         "published": net.TrainingConfig(presentation=presentation),
         "rehearsal": net.TrainingConfig(presentation=presentation, rehearse=True),
     }
-    for setup in setups:
-        check_output_directory(out / setup, overwrite=force)
-    summaries = {}
-    for setup, config in setups.items():
-        total = len(base.levels) * config.iterations
-        with _progress(total, len(seeds), quiet, setup) as progress:
-            started = time.perf_counter()
-            run = net.train(base, config, seeds, progress)
-            seconds = time.perf_counter() - started
-        summaries[setup] = {**summarise(run), "seconds": round(seconds, 3)}
-        net.save_checkpoint(run, out / setup, overwrite=force)
-        _write_json(out / setup / "summary.json", summaries[setup])
-        names = PAPER_FIGURES if setup == "published" else {}
-        write_figures(run, out if setup == "published" else out / setup, names)
-    text = _replication_text(base, summaries)
-    (out / "replication.md").write_text(text + "\n", encoding="utf-8")
-    _write_json(out / "replication.json", summaries)
+    settings = {
+        "lexicon": base.content_hash,
+        "seeds": list(seeds),
+        "configs": {setup: config.model_dump(mode="json") for setup, config in setups.items()},
+        "checkpoint_version": net.checkpoint.VERSION,
+    }
+    summaries = None if force else _replication_made_with(out, settings)
+    kept = summaries is not None
+    if summaries is None:
+        summaries = _replicate(base, setups, seeds, settings, out, force, quiet)
     if output_format == "json":
         echo_json(summaries)
         return
-    click.echo(text)
-    click.echo(f"\nwrote figures, replication.md, replication.json and checkpoints to {out}")
+    click.echo(_replication_text(base, summaries))
+    if kept:
+        click.echo(
+            f"\nkept {out}: it holds this replication already (same lexicon, seeds and "
+            "settings); pass --force to train it again"
+        )
+    else:
+        click.echo(f"\nwrote figures, replication.md, replication.json and checkpoints to {out}")
+
+
+def _replicate(
+    base: KnowledgeBase,
+    setups: dict[str, net.TrainingConfig],
+    seeds: range,
+    settings: dict[str, Any],
+    out: Path,
+    force: bool,
+    quiet: bool,
+) -> dict[str, Any]:
+    """Train every setup and write the replication to ``out`` whole; its summaries.
+
+    ``out`` is written as one run directory (refused at once if another process is writing
+    it), each setup's checkpoint in it as a run directory of its own, ``settings.json`` last
+    but the manifest, so a later run can tell whether ``out`` is the replication it asks for.
+    """
+    summaries = {}
+    with files.run_directory(out, force=force, kind="replication") as staging:
+        for setup, config in setups.items():
+            total = len(base.levels) * config.iterations
+            with _progress(total, len(seeds), quiet, setup) as progress:
+                started = time.perf_counter()
+                run = net.train(base, config, seeds, progress)
+                seconds = time.perf_counter() - started
+            summaries[setup] = {**summarise(run), "seconds": round(seconds, 3)}
+            with files.run_directory(staging / setup, kind="checkpoint") as checkpoint:
+                net.write_checkpoint(run, checkpoint)
+                files.write_json(checkpoint / "summary.json", summaries[setup])
+                if setup != "published":
+                    write_figures(run, checkpoint)
+            if setup == "published":
+                write_figures(run, staging, PAPER_FIGURES)
+        files.write_text(staging / "replication.md", _replication_text(base, summaries) + "\n")
+        files.write_json(staging / "replication.json", summaries)
+        files.write_json(staging / _SETTINGS, settings)
+    return summaries
+
+
+_SETTINGS = "settings.json"
+"""What a replication was made with: the lexicon's hash, the seeds, the configs."""
+
+
+def _replication_made_with(out: Path, settings: dict[str, Any]) -> dict[str, Any] | None:
+    """The summaries of the complete replication in ``out``, if it was made with ``settings``."""
+    if not (out / files.MANIFEST).is_file():
+        return None
+    try:
+        files.check_complete(out, kind="replication", verify=[_SETTINGS, "replication.json"])
+        made_with = json.loads(files.read_text(out / _SETTINGS))
+        summaries = json.loads(files.read_text(out / "replication.json"))
+    except (GroundworkError, ValueError):
+        return None
+    return summaries if made_with == settings else None
 
 
 def _replication_text(base: KnowledgeBase, summaries: dict[str, Any]) -> str:
@@ -283,7 +338,3 @@ def _progress(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> It
         leave=False,
     ) as bar:
         yield bar.update
-
-
-def _write_json(path: Path, data: object) -> None:
-    write_text(path, json.dumps(data, indent=2, ensure_ascii=False) + "\n")

@@ -29,6 +29,7 @@ def test_train_prints_the_table_and_writes_checkpoints_summary_and_figures(train
         assert any(line.startswith(heading) for line in lines), heading
     names = sorted(path.name for path in out.iterdir())
     assert names == [
+        "manifest.json",
         "retention.png",
         "rmse-BG.png",
         "rmse-HG1.png",
@@ -48,8 +49,8 @@ def test_train_prints_the_table_and_writes_checkpoints_summary_and_figures(train
 def test_train_refuses_to_overwrite_a_checkpoint_without_force(runner, trained):
     out, _ = trained
     result = runner.invoke(cli, ["train", "--out", str(out), *QUICK])
-    assert result.exit_code == 1
-    assert "already holds a checkpoint (2 seeds)" in result.output
+    assert result.exit_code == 2
+    assert f"training run {out} exists already" in result.output
     assert "--force" in result.output
 
 
@@ -67,12 +68,13 @@ def test_train_json_a_config_file_and_options(runner, tmp_path, four_levels_file
     assert summary["levels"][0]["paper_rmse"] is None  # not the paper's lexicon
 
 
-def test_train_with_a_bad_config_is_a_usage_error_that_says_where(runner, tmp_path):
+def test_train_with_a_bad_config_is_an_error_that_says_where(runner, tmp_path):
     config = tmp_path / "config.yaml"
     config.write_text("hiden: 8\n")
     result = runner.invoke(cli, ["train", "--config", str(config), "--out", str(tmp_path / "o")])
-    assert result.exit_code == 2
-    assert f"{config}:1: unknown key 'hiden'; did you mean 'hidden'?" in result.output
+    assert result.exit_code == 1
+    assert f"{config}:1:1: unknown key 'hiden'" in result.output
+    assert "did you mean 'hidden'?" in result.output
     assert "Traceback" not in result.output
 
 
@@ -149,3 +151,74 @@ def test_replicate_prints_table_i_beside_the_paper_and_writes_the_figures(runner
     assert data["published"]["config"]["rehearse"] is False
     assert data["rehearsal"]["config"]["rehearse"] is True
     assert (out / "rehearsal" / "seed-1.safetensors").is_file()
+    checkpoint = out / "rehearsal"
+    activated = runner.invoke(
+        cli, ["activate", "ACCEPT", "--checkpoint", str(checkpoint), "--seed", "1"]
+    )
+    assert activated.exit_code == 0, activated.output
+
+    # The README's main job runs kb replicate again in the same clone: the same replication
+    # is kept (nothing trained or written), and says so.
+    before = {p: p.stat().st_mtime_ns for p in out.rglob("*")}
+    again = runner.invoke(cli, ["replicate", "--seeds", "2", "--out", str(out), "-q"])
+    assert again.exit_code == 0, again.output
+    assert again.output.splitlines()[:-1] == result.output.splitlines()[:-1]
+    assert f"kept {out}: it holds this replication already" in again.output
+    assert {p: p.stat().st_mtime_ns for p in out.rglob("*")} == before
+
+    # Other settings are another replication: refused unless --force, which replaces it whole.
+    other = runner.invoke(cli, ["replicate", "--seeds", "1", "--out", str(out), "-q"])
+    assert other.exit_code == 2
+    assert "exists already" in other.output and "--force" in other.output
+    forced = runner.invoke(cli, ["replicate", "--seeds", "1", "--out", str(out), "-q", "--force"])
+    assert forced.exit_code == 0, forced.output
+    assert not (out / "rehearsal" / "seed-1.safetensors").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["replication"]
+
+
+def test_the_default_output_comes_from_the_command_never_from_the_file(
+    runner, tmp_path, monkeypatch
+):
+    lexicon = tmp_path / "work" / "hostile.yaml"
+    lexicon.parent.mkdir()
+    words = "primitives: {GRASP: grasp, STOP: stop}\nwords: {KEEP: GRASP and STOP}\n"
+    lexicon.write_text("name: ../../victim\n" + words)
+    monkeypatch.chdir(lexicon.parent)
+    result = runner.invoke(cli, ["train", str(lexicon), "--iterations", "200", "-q"])
+    assert result.exit_code == 0, result.output
+    assert (lexicon.parent / "runs" / "train-victim" / "manifest.json").is_file()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["work"]
+
+
+def test_an_interrupted_training_run_is_refused_by_its_readers(runner, trained, tmp_path):
+    import shutil
+
+    out, _ = trained
+    copy = tmp_path / "copy"
+    shutil.copytree(out, copy)
+    (copy / "manifest.json").unlink()
+    result = runner.invoke(cli, ["activate", "ACCEPT", "--checkpoint", str(copy), "--seed", "0"])
+    assert result.exit_code == 1
+    assert f"kb: error: {copy}: is an incomplete checkpoint" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_a_second_writer_is_refused_at_start_not_after_training(runner, tmp_path):
+    import os
+    import time
+
+    out = tmp_path / "run"
+    (tmp_path / ".run.lock").write_text(str(os.getppid()))  # a live process holds it
+    started = time.perf_counter()
+    result = runner.invoke(cli, ["train", "--out", str(out), "--force", "-q"])
+    assert result.exit_code == 1
+    assert f"another process (pid {os.getppid()}) is writing it" in result.output
+    assert time.perf_counter() - started < 20  # 30,000 iterations a level were not trained
+    assert not out.exists()
+
+
+def test_an_infinite_learning_rate_is_refused_before_training(runner, tmp_path):
+    result = runner.invoke(cli, ["train", "--learning-rate", "inf", "--out", str(tmp_path / "o")])
+    assert result.exit_code == 2
+    assert "learning_rate: Input should be a finite number" in result.output
+    assert not (tmp_path / "o").exists()

@@ -49,11 +49,11 @@ def test_stop_on_failure_marks_the_rest_as_not_run(runner, scene_file):
     assert result.output.count(" skip ") == 2
 
 
-def test_a_bad_scene_file_is_a_usage_error(runner, scene_file):
+def test_a_bad_scene_file_is_an_error_that_says_where(runner, scene_file):
     bad = scene_file("object:\n  mass: heavy\n")
     result = runner.invoke(cli, ["run", "GRASP", "--scene", str(bad)])
-    assert result.exit_code == 2
-    assert f"{bad}:2: object.mass" in result.output
+    assert result.exit_code == 1
+    assert f"{bad}:2:9: object.mass" in result.output
 
 
 def test_an_unknown_word_is_an_error_with_a_suggestion(runner):
