@@ -237,9 +237,9 @@ def _syntax_problem(error: yaml.MarkedYAMLError, lines: list[str]) -> tuple[Prob
     hint = "check the indentation and the quoting around this position"
     if context == "while scanning a simple key" and error.context_mark is not None:
         line, column = error.context_mark.line + 1, error.context_mark.column + 1
-    elif problem == "mapping values are not allowed in this context":
+    elif problem in ("mapping values are not allowed in this context", "did not find expected key"):
         previous = _previous_content_line(lines, line - 1)
-        if previous is not None and ":" not in lines[previous]:
+        if previous is not None and ":" not in lines[previous].split(" #")[0]:
             line = previous + 1
             column = len(lines[previous]) - len(lines[previous].lstrip()) + 1
             what = ""
@@ -280,16 +280,26 @@ def _add_colon(text: str) -> str | None:
 
 
 def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) -> Node | None:
-    """Nodes from libyaml's events, iteratively; tags, anchors, aliases and depth checked."""
+    """Nodes from libyaml's events, iteratively; tags, anchors, aliases and depth checked.
+
+    The hot loop of every big lexicon: the open collection's item list, whether it is a list
+    and the key waiting for its value are kept in locals, the parents' on a stack.
+    """
     get = loader.get_event
-    stack: list[Mapping | Seq] = []
-    keys: list[Node | None] = []  # the key waiting for its value, per open mapping
+    scalar_event, alias_event = yaml.ScalarEvent, yaml.AliasEvent
+    mapping_start, sequence_start = yaml.MappingStartEvent, yaml.SequenceStartEvent
+    ends = (yaml.MappingEndEvent, yaml.SequenceEndEvent)
+    parents: list[tuple[Node, list, bool, Node | None]] = []
+    current: Node | None = None  # the open collection
+    items: list = []
+    in_list = False
+    key: Node | None = None
     root: Node | None = None
     documents = 0
     while True:
         event = get()
         kind = type(event)
-        if kind is yaml.ScalarEvent:
+        if kind is scalar_event:
             mark, end = event.start_mark, event.end_mark
             node: Node = Scalar(
                 mark.line + 1, mark.column + 1, event.value, event.style or "",
@@ -297,79 +307,61 @@ def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) 
             )  # fmt: skip
             if event.tag is not None or event.anchor is not None:
                 _feature(event, problems)
-        elif kind is yaml.MappingStartEvent or kind is yaml.SequenceStartEvent:
+        elif kind is mapping_start or kind is sequence_start:
             mark = event.start_mark
-            collection = (Mapping if kind is yaml.MappingStartEvent else Seq)(
+            collection = (Mapping if kind is mapping_start else Seq)(
                 mark.line + 1, mark.column + 1, flow=bool(event.flow_style)
             )
             if event.tag is not None or event.anchor is not None:
                 _feature(event, problems)
-            if len(stack) >= max_depth:
-                problems.append(
-                    _at(
-                        Kind.FEATURE,
-                        mark,
-                        f"nesting deeper than {max_depth} levels",
-                        "no file of this kind needs it: flatten the structure",
-                    )
-                )
+            if len(parents) + (current is not None) >= max_depth:
+                message = f"nesting deeper than {max_depth} levels"
+                hint = "no file of this kind needs it: flatten the structure"
+                problems.append(_at(Kind.FEATURE, mark, message, hint))
                 return None
-            if stack:
-                _attach(stack, keys, collection)
-            stack.append(collection)
-            keys.append(None)
+            if current is not None:
+                parents.append((current, items, in_list, key))
+            current, items, in_list, key = (
+                collection,
+                collection.items,
+                kind is sequence_start,
+                None,
+            )
             continue
-        elif kind is yaml.MappingEndEvent or kind is yaml.SequenceEndEvent:
-            node = stack.pop()
-            keys.pop()
-            if stack:
+        elif kind in ends:
+            node = current  # type: ignore[assignment]
+            if not parents:
+                root, current = node, None
                 continue
-            root = node
-            continue
-        elif kind is yaml.AliasEvent:
+            current, items, in_list, key = parents.pop()
+        elif kind is alias_event:
             mark = event.start_mark
             node = Refused(mark.line + 1, mark.column + 1)
+            message = f"aliases ('*{event.anchor}') are not allowed"
             problems.append(
-                _at(
-                    Kind.FEATURE,
-                    mark,
-                    f"aliases ('*{event.anchor}') are not allowed",
-                    "write the value out where it is needed",
-                )
+                _at(Kind.FEATURE, mark, message, "write the value out where it is needed")
             )
         elif kind is yaml.DocumentStartEvent:
             documents += 1
             if documents > 1:
-                mark = event.start_mark
-                problems.append(
-                    _at(
-                        Kind.SYNTAX,
-                        mark,
-                        "not valid YAML: expected a single document in the stream",
-                        "the file holds one YAML document: remove the second '---'",
-                    )
-                )
+                message = "not valid YAML: expected a single document in the stream"
+                hint = "the file holds one YAML document: remove the second '---'"
+                problems.append(_at(Kind.SYNTAX, event.start_mark, message, hint))
                 return root
             continue
         elif kind is yaml.StreamEndEvent:
             return root
         else:  # stream start, document end
             continue
-        if stack:
-            _attach(stack, keys, node)
-        else:
+        if current is None:
             root = node
-
-
-def _attach(stack: list[Mapping | Seq], keys: list[Node | None], node: Node) -> None:
-    top = stack[-1]
-    if isinstance(top, Seq):
-        top.items.append(node)
-    elif keys[-1] is None:
-        keys[-1] = node
-    else:
-        top.items.append((keys[-1], node))  # type: ignore[arg-type]
-        keys[-1] = None
+        elif in_list:
+            items.append(node)
+        elif key is None:
+            key = node
+        else:
+            items.append((key, node))
+            key = None
 
 
 def _feature(event: yaml.NodeEvent, problems: list[Problem]) -> None:

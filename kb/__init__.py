@@ -7,18 +7,20 @@
 """
 
 from kb.diagnostics import CODES, Diagnostic, Note, Report, Severity
-from kb.errors import KbError, LexiconError, UnknownWordError, UsageError
-from kb.expansion import Expansion, ExpansionNode
+from kb.errors import ExpansionTooLongError, KbError, LexiconError, UnknownWordError, UsageError
+from kb.expansion import MAX_EXPANSION, Expansion, ExpansionNode
 from kb.knowledge import KnowledgeBase, Level, WordStats, level_name
 from kb.load import default_lexicon, lexicon_files, load, load_dictionary, loads, read, validate
 from kb.model import NAME_PATTERN, Lexicon, Position, Source, Word, WordKind
 
 __all__ = [
     "CODES",
+    "MAX_EXPANSION",
     "NAME_PATTERN",
     "Diagnostic",
     "Expansion",
     "ExpansionNode",
+    "ExpansionTooLongError",
     "KbError",
     "KnowledgeBase",
     "Level",

@@ -7,9 +7,10 @@ table of codes and their meanings is ``kb.diagnostics.CODES``.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Callable, Collection, Iterator
+from collections.abc import Callable, Collection, Iterable, Iterator, Sequence
 from dataclasses import dataclass
-from itertools import pairwise
+from functools import cached_property
+from itertools import chain, pairwise
 
 import networkx as nx
 
@@ -30,8 +31,6 @@ class Draft:
     """Every name declared anywhere, including those whose entry had an error."""
     first: dict[str, Word]
     """The first definition of each name."""
-    graph: nx.DiGraph
-    """An edge from each declared description word to the word it describes."""
     generations: list[list[str]] | None
     """The graph's topological generations, or None when it has a cycle."""
     motors: frozenset[str] | None
@@ -41,6 +40,17 @@ class Draft:
     require_motors: bool
     incomplete: bool
     """Some entry had an error, so some words or description words are missing."""
+
+    @cached_property
+    def graph(self) -> nx.DiGraph:
+        """An edge from each declared description word to the word it describes (built only
+        when a check needs it: a lexicon without cycles is checked without it)."""
+        return build_graph(self.words, self.declared)
+
+    @cached_property
+    def used(self) -> frozenset[str]:
+        """Every name some description uses."""
+        return frozenset(chain.from_iterable(word.description for word in self.words))
 
 
 Check = Callable[[Draft], Iterator[Diagnostic]]
@@ -204,11 +214,7 @@ def unused_primitives(draft: Draft) -> Iterator[Diagnostic]:
     if draft.incomplete or all(w.is_primitive for w in draft.words):
         return
     for word in draft.words:
-        if (
-            word.is_primitive
-            and draft.first[word.name] is word
-            and not draft.graph.out_degree(word.name)
-        ):
+        if word.is_primitive and draft.first[word.name] is word and word.name not in draft.used:
             yield Diagnostic(
                 code="W102",
                 position=word.position,
@@ -243,12 +249,68 @@ def run_checks(draft: Draft, where: Position) -> list[Diagnostic]:
     return [diagnostic for check in CHECKS.values() for diagnostic in check(draft)]
 
 
-def generations(graph: nx.DiGraph) -> list[list[str]] | None:
-    """``networkx.topological_generations`` as lists, or None if the graph has a cycle."""
+def generations(words: Sequence[Word], declared: Collection[str]) -> list[list[str]] | None:
+    """The graph's topological generations (the levels, unordered), or None if it has a cycle.
+
+    The graph of ``build_graph`` without building it: one pass in declaration order when every
+    description uses only words defined before it (the usual way of writing a lexicon), else
+    Kahn's algorithm on plain dictionaries.
+
+    >>> from kb.model import WordKind
+    >>> grasp = Word(name="GRASP", kind=WordKind.PRIMITIVE, file="f", line=1, column=1)
+    >>> hold = Word(name="HOLD", kind=WordKind.DEFINED, description=("GRASP",), file="f",
+    ...             line=2, column=1)
+    >>> generations([grasp, hold], {"GRASP", "HOLD"}), generations([hold, grasp], {"GRASP", "HOLD"})
+    ([['GRASP'], ['HOLD']], [['GRASP'], ['HOLD']])
+    """
+    level: dict[str, int] = {}
     try:
-        return [list(generation) for generation in nx.topological_generations(graph)]
-    except nx.NetworkXUnfeasible:
-        return None
+        for word in words:
+            if word.name in level:  # defined twice: both definitions' edges count
+                raise KeyError(word.name)
+            level[word.name] = max([level[used] for used in word.description], default=-1) + 1
+    except KeyError:  # a word used before its definition, or not defined at all
+        return _kahn(words, declared)
+    found: list[list[str]] = [[] for _ in range(max(level.values(), default=-1) + 1)]
+    for name, index in level.items():
+        found[index].append(name)
+    return found
+
+
+def _kahn(words: Iterable[Word], declared: Collection[str]) -> list[list[str]] | None:
+    """Topological generations by Kahn's algorithm, or None if there is a cycle."""
+    pending: dict[str, set[str]] = {}
+    for word in words:
+        needs = {used for used in word.description if used in declared}
+        if word.name in pending:  # defined twice (E005): both definitions' edges count
+            pending[word.name] |= needs
+        else:
+            pending[word.name] = needs
+    users: dict[str, list[str]] = {}
+    for name, needs in pending.items():
+        for used in needs:
+            if used in users:
+                users[used].append(name)
+            else:
+                users[used] = [name]
+    for used in users:
+        if used not in pending:
+            pending[used] = set()
+    counts = {name: len(needs) for name, needs in pending.items()}
+    current = [name for name, count in counts.items() if not count]
+    found: list[list[str]] = []
+    placed = 0
+    while current:
+        found.append(current)
+        placed += len(current)
+        following = []
+        for name in current:
+            for user in users.get(name, ()):
+                counts[user] -= 1
+                if not counts[user]:
+                    following.append(user)
+        current = following
+    return found if placed == len(counts) else None
 
 
 def build_graph(words: Collection[Word], declared: Collection[str]) -> nx.DiGraph:

@@ -26,6 +26,7 @@ CODES: dict[str, str] = {
     "E014": "the file cannot be read",
     "E015": "the lexicon defines no words",
     "E016": "a primitive has no motor program yet",
+    "E017": "a YAML feature a lexicon does not allow: a tag, an anchor, an alias, deep nesting",
     "W101": "a description repeats a word",
     "W102": "a primitive is used by no word",
     "W103": "a file defines no words",

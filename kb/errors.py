@@ -9,7 +9,7 @@ from groundwork.errors import GroundworkError, UnknownNameError, UsageError
 if TYPE_CHECKING:
     from kb.diagnostics import Report
 
-__all__ = ["KbError", "LexiconError", "UnknownWordError", "UsageError"]
+__all__ = ["ExpansionTooLongError", "KbError", "LexiconError", "UnknownWordError", "UsageError"]
 
 
 class KbError(GroundworkError):
@@ -39,3 +39,16 @@ class UnknownWordError(KbError, KeyError):
         super().__init__(f"unknown word {word!r}{hint}")
 
     __str__ = UnknownNameError.__str__
+
+
+class ExpansionTooLongError(KbError):
+    """A flat sequence longer than the ceiling was asked for; raised before building any of it."""
+
+    def __init__(self, word: str, size: int, ceiling: int) -> None:
+        self.word = word
+        self.size = size
+        self.ceiling = ceiling
+        super().__init__(
+            f"the expansion of {word} is {size:,} primitives long, more than the ceiling of "
+            f"{ceiling:,}: work from its primitive set and size, stream it, or raise the ceiling"
+        )

@@ -2,18 +2,21 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from itertools import chain
+from typing import TypeVar
 
 import networkx as nx
 
 from groundwork.suggest import closest
+from kb.checks import build_graph, generations
 from kb.errors import UnknownWordError
-from kb.expansion import Expansion, ExpansionNode
+from kb.expansion import MAX_EXPANSION, Expansion, ExpansionNode
 from kb.model import Lexicon, Word
-from kb.performance import paused_gc
+
+T = TypeVar("T")
 
 
 def level_name(index: int) -> str:
@@ -54,7 +57,11 @@ class WordStats:
 class KnowledgeBase:
     """A lexicon that passed validation, with its dependency DAG.
 
-    Build one with ``kb.load`` or ``kb.loads``, which validate first.
+    Build one with ``kb.load`` or ``kb.loads``, which validate first. Everything about a
+    word's expansion (its size, its distinct primitives, its tree) is computed bottom-up over
+    the DAG and memoised, never by flattening: a word whose expansion has 2**60 primitives is
+    as cheap as any; only ``expand(word).sequence`` builds the flat sequence, under
+    ``max_expansion``.
 
     >>> import kb
     >>> base = kb.loads('''
@@ -67,18 +74,33 @@ class KnowledgeBase:
     [('BG', ('GRASP', 'STOP', 'SMILE')), ('HG1', ('KEEP',)), ('HG2', ('ACCEPT',))]
     >>> base.expand("ACCEPT").sequence
     ('GRASP', 'STOP', 'SMILE', 'STOP')
+    >>> base.primitive_set("ACCEPT"), base.expansion_size("ACCEPT")
+    (('GRASP', 'STOP', 'SMILE'), 4)
     """
 
     def __init__(
-        self, lexicon: Lexicon, graph: nx.DiGraph, generations: list[list[str]] | None = None
+        self,
+        lexicon: Lexicon,
+        generations: list[list[str]] | None = None,
+        *,
+        max_expansion: int = MAX_EXPANSION,
     ) -> None:
         self.lexicon = lexicon
-        self.graph = graph
-        """An edge from each description word to the word it describes ("GRASP grounds KEEP")."""
+        self.max_expansion = max_expansion
+        """The longest flat sequence ``expand(word).sequence`` builds."""
         self._generations = generations
         self._words = {word.name: word for word in lexicon.words}
         self._index = {name: i for i, name in enumerate(self._words)}
-        self._expansions: dict[str, Expansion] = {}
+        self._sizes: dict[str, int] = {}
+        self._tree_sizes: dict[str, int] = {}
+        self._sets: dict[str, tuple[str, ...]] = {}
+        self._trees: dict[str, ExpansionNode] = {}
+
+    @cached_property
+    def graph(self) -> nx.DiGraph:
+        """An edge from each description word to the word it describes ("GRASP grounds KEEP"),
+        built on first use (validation and training do not need it)."""
+        return build_graph(self.lexicon.words, self._words)
 
     # -- words ---------------------------------------------------------------------------------
 
@@ -135,10 +157,10 @@ class KnowledgeBase:
     def levels(self) -> tuple[Level, ...]:
         """The curriculum: level 0 (BG) holds the primitives, level k the words whose deepest
         description word is at level k - 1; declaration order within a level."""
-        generations = self._generations or nx.topological_generations(self.graph)
+        found = self._generations or generations(self.lexicon.words, self._words) or []
         return tuple(
             Level(index, tuple(sorted(generation, key=self._index.__getitem__)))
-            for index, generation in enumerate(generations)
+            for index, generation in enumerate(found)
         )
 
     @cached_property
@@ -149,16 +171,13 @@ class KnowledgeBase:
         self[name]
         return self._level_of[name]
 
-    # -- expansion -----------------------------------------------------------------------------
+    # -- expansion, bottom-up ------------------------------------------------------------------
 
-    def expand(self, name: str) -> Expansion:
-        """The word's expansion tree and primitive sequence.
-
-        Iterative, memoised over the whole base: any depth works and shared sub-words are
-        expanded once.
-        """
+    def _bottom_up(
+        self, name: str, memo: dict[str, T], combine: Callable[[Word, Sequence[T]], T]
+    ) -> T:
+        """``memo[name]``, computing it and every sub-word's value first, without recursion."""
         self[name]
-        memo = self._expansions
         stack = [name]
         while stack:
             current = stack[-1]
@@ -171,37 +190,60 @@ class KnowledgeBase:
                 stack.extend(pending)
                 continue
             stack.pop()
-            parts = [memo[used] for used in word.description]
-            memo[current] = Expansion(
-                word=current,
-                tree=ExpansionNode(current, tuple(part.tree for part in parts)),
-                sequence=(current,)
-                if word.is_primitive
-                else tuple(chain.from_iterable(part.sequence for part in parts)),
-            )
+            memo[current] = combine(word, [memo[used] for used in word.description])
         return memo[name]
 
-    def expansions(self) -> dict[str, Expansion]:
-        """Every word's expansion, in declaration order: ``expand`` for all words in one pass.
+    def expansion_size(self, name: str) -> int:
+        """Primitives in the word's flat expansion, repeats kept (exact, however large)."""
+        return self._bottom_up(name, self._sizes, lambda word, parts: sum(parts) if parts else 1)
 
-        Works level by level (so each description word is ready when needed), with the cyclic
-        garbage collector paused: a 100,000-word lexicon expands in about a second.
-        """
-        with paused_gc():
-            for level in self.levels:
-                for name in level.words:
-                    self.expand(name)
-        return {name: self._expansions[name] for name in self.names}
+    def primitive_set(self, name: str) -> tuple[str, ...]:
+        """The distinct primitives of the word's expansion in order of first appearance (the
+        active units of the network's target)."""
+        return self._bottom_up(
+            name,
+            self._sets,
+            lambda word, parts: (
+                tuple(dict.fromkeys(chain.from_iterable(parts))) if parts else (word.name,)
+            ),
+        )
+
+    def tree_size(self, name: str) -> int:
+        """Nodes of the word's expansion tree drawn out, the word itself included."""
+        return self._bottom_up(name, self._tree_sizes, lambda word, parts: 1 + sum(parts))
+
+    def tree(self, name: str) -> ExpansionNode:
+        """The word's expansion tree; the node of each sub-word is shared, so it takes memory
+        in the number of distinct words, not in its drawn-out size."""
+        return self._bottom_up(
+            name, self._trees, lambda word, parts: ExpansionNode(word.name, tuple(parts))
+        )
+
+    def sequence(self, name: str) -> Iterator[str]:
+        """The word's primitives left to right, streamed (no ceiling: nothing is kept)."""
+        return self.tree(name).leaves()
+
+    def expand(self, name: str, *, max_length: int | None = None) -> Expansion:
+        """The word's expansion: tree, size and primitive set; the flat ``sequence`` is built
+        on first use, and only if it is at most ``max_length`` long (default
+        ``max_expansion``), else ``ExpansionTooLongError`` before any work."""
+        return Expansion(
+            word=name,
+            tree=self.tree(name),
+            size=self.expansion_size(name),
+            tree_size=self.tree_size(name),
+            primitives=self.primitive_set(name),
+            ceiling=self.max_expansion if max_length is None else max_length,
+        )
 
     # -- figures for the analysis --------------------------------------------------------------
 
     def stats(self, name: str) -> WordStats:
         """Level, expansion size, distinct primitives and direct dependents of one word."""
-        expansion = self.expand(name)
         return WordStats(
             level=self.level_of(name),
-            expansion_size=len(expansion.sequence),
-            distinct_primitives=len(set(expansion.sequence)),
+            expansion_size=self.expansion_size(name),
+            distinct_primitives=len(self.primitive_set(name)),
             dependents=self.graph.out_degree(name),
         )
 

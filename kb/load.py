@@ -3,21 +3,24 @@
 from __future__ import annotations
 
 from collections.abc import Collection, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import networkx as nx
 
-from kb.checks import Draft, build_graph, generations, run_checks
+from kb.checks import Draft, generations, run_checks
 from kb.diagnostics import Report, Severity
 from kb.errors import LexiconError, UsageError
+from kb.expansion import MAX_EXPANSION
 from kb.knowledge import KnowledgeBase
-from kb.model import Lexicon, Position, Word, WordKind
+from kb.model import Lexicon, Position, WordKind
 from kb.performance import Phases, paused_gc
-from kb.source import ParsedFile, parse_file, parse_text
+from kb.source import MAX_FILE_BYTES, ParsedFile, parse_file, parse_text
 
 LEXICON_SUFFIXES = (".yaml", ".yml")
 SHIPPED_LEXICON_NAME = "stramandinoli2011.yaml"
+STDIN = "-"
+"""The path that means standard input (shown as ``<stdin>`` in diagnostics)."""
 
 PathLike = str | Path
 
@@ -33,24 +36,37 @@ def default_lexicon() -> Path:
     return shipped_lexicon_dir() / SHIPPED_LEXICON_NAME
 
 
-def lexicon_files(paths: Iterable[PathLike] | None = None) -> list[tuple[Path, str]]:
-    """Each lexicon file with the path diagnostics show for it.
+def lexicon_files(paths: Iterable[PathLike] | None = None) -> list[tuple[Path | None, str]]:
+    """Each lexicon file with the path diagnostics show for it (``None`` for standard input,
+    given as ``-``).
 
-    A directory contributes its ``*.yaml`` and ``*.yml`` files at any depth, in sorted order.
+    A directory contributes its ``*.yaml`` and ``*.yml`` files at any depth, in sorted order;
+    a file reached twice (``kb validate dir/ dir/a.yaml``) is read once, where first given.
     Raises ``UsageError`` for a path that does not exist or a directory with no lexicon files.
     """
-    given = [Path(p) for p in paths] if paths else [default_lexicon()]
-    files: list[tuple[Path, str]] = []
+    given = [Path(p) if str(p) != STDIN else None for p in paths] if paths else [default_lexicon()]
+    files: list[tuple[Path | None, str]] = []
+    seen: set[Path | None] = set()
+
+    def add(path: Path | None, shown: str) -> None:
+        key = path.resolve() if path is not None else None
+        if key not in seen:
+            seen.add(key)
+            files.append((path, shown))
+
     for path in given:
-        if path.is_dir():
+        if path is None:
+            add(None, "<stdin>")
+        elif path.is_dir():
             found = sorted(
                 p for p in path.rglob("*") if p.suffix in LEXICON_SUFFIXES and p.is_file()
             )
             if not found:
                 raise UsageError(f"{path}: no lexicon files (*.yaml, *.yml) in this directory")
-            files.extend((p, str(p)) for p in found)
-        elif path.exists():
-            files.append((path, str(path)))
+            for p in found:
+                add(p, str(p))
+        elif path.exists() or path.is_symlink():
+            add(path, str(path))
         else:
             raise UsageError(f"{path}: no such file or directory")
     return files
@@ -58,15 +74,20 @@ def lexicon_files(paths: Iterable[PathLike] | None = None) -> list[tuple[Path, s
 
 @dataclass(frozen=True)
 class Reading:
-    """A validation run: the report, and the lexicon and graph when there were no errors."""
+    """A validation run: the report, and the lexicon when there were no errors."""
 
     report: Report
     lexicon: Lexicon | None
-    graph: nx.DiGraph
     generations: list[list[str]] | None
     """The graph's topological generations (the levels, unordered), None if it has a cycle."""
     seconds: dict[str, float]
     """Wall time of each phase: read, parse (YAML), models, graph, checks."""
+    draft: Draft = field(repr=False)
+
+    @property
+    def graph(self) -> nx.DiGraph:
+        """An edge from each description word to the word it describes (built on first use)."""
+        return self.draft.graph
 
 
 def read(
@@ -75,17 +96,19 @@ def read(
     motors: Collection[str] | None = None,
     require_motors: bool = True,
     dictionary: bool = False,
+    max_bytes: int = MAX_FILE_BYTES,
 ) -> Reading:
     """Parse and check lexicon files, finding every problem in one pass.
 
     ``motors`` are the motor programs the robot has (None accepts any); ``require_motors``
     False lets primitives leave their motor program out; ``dictionary`` True allows cycles
-    (a real dictionary's words define each other).
+    (a real dictionary's words define each other); a file larger than ``max_bytes`` is refused
+    (E014) before it is read.
     """
     files = lexicon_files(paths)
     phases = Phases()
     with paused_gc():
-        parsed = [parse_file(path, shown, phases) for path, shown in files]
+        parsed = [parse_file(path, shown, phases, max_bytes=max_bytes) for path, shown in files]
         return _check(parsed, motors, require_motors, dictionary, phases)
 
 
@@ -106,9 +129,9 @@ def _check(
     return Reading(
         report=report,
         lexicon=lexicon,
-        graph=draft.graph,
         generations=draft.generations,
         seconds=phases.seconds,
+        draft=draft,
     )
 
 
@@ -118,22 +141,19 @@ def _draft(
     require_motors: bool,
     dictionary: bool,
 ) -> Draft:
-    """All files' words in order, every declared name, each name's first definition, the graph."""
+    """All files' words in order, every declared name, each name's first definition, the levels."""
     words = tuple(word for file in parsed for word in file.words)
-    declared: dict[str, WordKind] = {}
-    for file in parsed:
-        for name, kind in file.declared.items():
-            declared.setdefault(name, kind)
-    first: dict[str, Word] = {}
-    for word in words:
-        first.setdefault(word.name, word)
-    graph = build_graph(words, declared)
+    declared: dict[str, WordKind] = parsed[0].declared if len(parsed) == 1 else {}
+    if len(parsed) > 1:
+        for file in parsed:
+            for name, kind in file.declared.items():
+                declared.setdefault(name, kind)
+    first = {word.name: word for word in reversed(words)}
     return Draft(
         words=words,
         declared=declared,
         first=first,
-        graph=graph,
-        generations=generations(graph),
+        generations=generations(words, declared),
         motors=frozenset(motors) if motors is not None else None,
         dictionary=dictionary,
         require_motors=require_motors,
@@ -174,14 +194,18 @@ def load(
     *,
     motors: Collection[str] | None = None,
     require_motors: bool = True,
+    max_expansion: int = MAX_EXPANSION,
 ) -> KnowledgeBase:
     """The knowledge base of a valid lexicon; raises ``LexiconError`` with every diagnostic.
+
+    ``max_expansion`` is the longest flat sequence the base builds (``expand(w).sequence``).
 
     >>> base = load()
     >>> [len(level.words) for level in base.levels]
     [8, 3, 3]
     """
-    return _knowledge_base(read(paths, motors=motors, require_motors=require_motors))
+    reading = read(paths, motors=motors, require_motors=require_motors)
+    return _knowledge_base(reading, max_expansion)
 
 
 def loads(
@@ -190,12 +214,14 @@ def loads(
     shown_as: str = "<string>",
     motors: Collection[str] | None = None,
     require_motors: bool = True,
+    max_expansion: int = MAX_EXPANSION,
 ) -> KnowledgeBase:
     """``load`` for the text of one lexicon file."""
     phases = Phases()
     with paused_gc():
         parsed = [parse_text(text, shown_as, phases)]
-        return _knowledge_base(_check(parsed, motors, require_motors, False, phases))
+        reading = _check(parsed, motors, require_motors, False, phases)
+    return _knowledge_base(reading, max_expansion)
 
 
 def load_dictionary(paths: Iterable[PathLike]) -> tuple[Lexicon, nx.DiGraph]:
@@ -209,7 +235,7 @@ def load_dictionary(paths: Iterable[PathLike]) -> tuple[Lexicon, nx.DiGraph]:
     return reading.lexicon, reading.graph
 
 
-def _knowledge_base(reading: Reading) -> KnowledgeBase:
+def _knowledge_base(reading: Reading, max_expansion: int) -> KnowledgeBase:
     if reading.lexicon is None:
         raise LexiconError(reading.report)
-    return KnowledgeBase(reading.lexicon, reading.graph, reading.generations)
+    return KnowledgeBase(reading.lexicon, reading.generations, max_expansion=max_expansion)

@@ -5,15 +5,17 @@ from __future__ import annotations
 import hashlib
 import json
 import re
+from dataclasses import dataclass
 from enum import StrEnum
 from functools import cached_property
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field
 
 NAME_PATTERN = r"^[A-Z][A-Z0-9_]*$"
 """A word name: upper-case letters, digits and ``_``, starting with a letter (``STEP_2``)."""
 
-NAME_RE = re.compile(NAME_PATTERN)
+NAME_RE = re.compile(r"^[A-Z][A-Z0-9_]*\Z")
+"""``NAME_PATTERN`` for Python's ``re`` (whose ``$`` would let a trailing newline through)."""
 
 _FROZEN = ConfigDict(frozen=True, extra="forbid")
 
@@ -38,20 +40,23 @@ class WordKind(StrEnum):
     DEFINED = "defined"
 
 
-class Word(BaseModel):
+@dataclass(frozen=True, slots=True, kw_only=True)
+class Word:
     """One word of a lexicon.
 
+    A frozen dataclass with slots rather than a pydantic model: a big lexicon has hundreds of
+    thousands (about 300 bytes a word instead of 1.3 KB), and the reader (``kb.load``) has
+    checked every field before it makes one.
+
     >>> keep = Word(
-    ...     name="KEEP", kind="defined", description=("GRASP", "STOP"),
+    ...     name="KEEP", kind=WordKind.DEFINED, description=("GRASP", "STOP"),
     ...     file="lexicon.yaml", line=3, column=3,
     ... )
     >>> keep.description, str(keep.position)
     (('GRASP', 'STOP'), 'lexicon.yaml:3:3')
     """
 
-    model_config = _FROZEN
-
-    name: str = Field(pattern=NAME_PATTERN)
+    name: str
     kind: WordKind
     motor: str | None = None
     """The motor program that grounds a primitive; ``None`` while it is still to be chosen."""
@@ -60,25 +65,14 @@ class Word(BaseModel):
     gloss: str | None = None
     file: str
     """The file the word is written in."""
-    line: int = Field(ge=1)
+    line: int
     """The line of the word's name (1-based)."""
-    column: int = Field(ge=1)
+    column: int
     """The column of the word's name (1-based)."""
     description_lines: tuple[int, ...] = ()
     """The line of each description word, in the word's file (empty if not known)."""
     description_columns: tuple[int, ...] = ()
     """The column of each description word (two flat tuples: a big lexicon has millions)."""
-
-    @model_validator(mode="after")
-    def _kind_matches_content(self) -> Word:
-        if self.kind is WordKind.PRIMITIVE and self.description:
-            raise ValueError("a primitive has a motor program, not a description")
-        if self.kind is WordKind.DEFINED and self.motor is not None:
-            raise ValueError("a defined word has a description, not a motor program")
-        given = (len(self.description_lines), len(self.description_columns))
-        if any(given) and given != (len(self.description),) * 2:
-            raise ValueError("give one line and one column per description word, or none")
-        return self
 
     @property
     def is_primitive(self) -> bool:
@@ -86,7 +80,7 @@ class Word(BaseModel):
 
     @property
     def position(self) -> Position:
-        """Where the word's name is written (kept flat in the model: a big lexicon has many)."""
+        """Where the word's name is written (kept flat: a big lexicon has many)."""
         return Position(file=self.file, line=self.line, column=self.column)
 
     def description_position(self, index: int) -> Position:
@@ -97,20 +91,18 @@ class Word(BaseModel):
         return Position(file=self.file, line=line, column=column)
 
 
-class Source(BaseModel):
+@dataclass(frozen=True, slots=True)
+class Source:
     """One lexicon file: its path and its optional ``name:`` and ``description:``."""
-
-    model_config = _FROZEN
 
     path: str
     name: str | None = None
     description: str | None = None
 
 
-class Lexicon(BaseModel):
-    """The words of one or more files, in declaration order (files in sorted order)."""
-
-    model_config = ConfigDict(frozen=True, extra="forbid", ignored_types=(cached_property,))
+@dataclass(frozen=True)
+class Lexicon:
+    """The words of one or more files, in declaration order (files in the order given)."""
 
     sources: tuple[Source, ...]
     words: tuple[Word, ...]

@@ -1,8 +1,11 @@
-"""The dependency graph as text other tools draw: Graphviz DOT and Mermaid, levels as ranks."""
+"""The dependency graph as other tools read it: Graphviz DOT and Mermaid (levels as ranks) and
+networkx's node-link JSON."""
 
 from __future__ import annotations
 
 import json
+
+import networkx as nx
 
 from kb.knowledge import KnowledgeBase
 
@@ -56,3 +59,26 @@ def to_mermaid(base: KnowledgeBase) -> str:
         lines.append("  end")
     lines.extend(f"  {a} --> {b}" for a, b in _edges(base))
     return "\n".join(lines)
+
+
+def to_json(base: KnowledgeBase) -> dict[str, object]:
+    """networkx's node-link data (``nx.node_link_graph`` reads it back): a node per word in
+    declaration order with its kind, level and motor program, a link per description edge.
+
+    >>> import kb
+    >>> data = to_json(kb.loads("primitives: {GRASP: grasp}\\nwords: {HOLD: GRASP}"))
+    >>> data["nodes"][1]
+    {'kind': 'defined', 'level': 1, 'motor': None, 'id': 'HOLD'}
+    >>> data["links"]
+    [{'source': 'GRASP', 'target': 'HOLD'}]
+    """
+    graph = nx.DiGraph(name=base.lexicon.name)
+    graph.add_nodes_from(
+        (
+            word.name,
+            {"kind": word.kind.value, "level": base.level_of(word.name), "motor": word.motor},
+        )
+        for word in base.words
+    )
+    graph.add_edges_from(_edges(base))
+    return nx.node_link_data(graph, edges="links")

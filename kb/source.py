@@ -1,32 +1,64 @@
 """Reading one lexicon file: YAML nodes to ``Word`` models, with a diagnostic for every slip.
 
-PyYAML's libyaml composer (``yaml.compose`` with ``CSafeLoader``) gives the node tree with the
-line and column of every key and value, about fifteen times faster than ruamel.yaml on a
-100,000-word lexicon. Nothing is constructed from the nodes by YAML's own rules: every scalar
-is read as the text it is, so a word named ``NO`` or ``ON`` stays a word, never a boolean, and
-a key given twice is caught here instead of being overwritten.
+The nodes come from the strict reader every user-written file goes through
+(``groundwork.yamlread``): positions on every node, tags, anchors and aliases refused, nesting
+bounded, syntax errors placed on the line of the mistake and the rest of the file still read.
+Nothing is constructed by YAML's own rules: every scalar is the text it is, so a word named
+``NO`` or ``ON`` stays a word, never a boolean, and a key given twice is caught here.
 """
 
 from __future__ import annotations
 
 import re
+import sys
 from contextlib import nullcontext
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-import yaml
-
+from groundwork.errors import InputError
+from groundwork.files import read_bytes
 from groundwork.suggest import closest
+from groundwork.yamlread import (
+    Kind,
+    Mapping,
+    Node,
+    Problem,
+    Refused,
+    Scalar,
+    Seq,
+    decode,
+    duplicate,
+    fields,
+    parse_lines,
+    shape,
+    unknown_key,
+)
 from kb.diagnostics import Diagnostic, Note
 from kb.model import NAME_RE, Position, Source, Word, WordKind
 from kb.performance import Phases
 
 TOP_KEYS = ("name", "description", "primitives", "words")
+SECTIONS = ("primitives", "words")
 PRIMITIVE_KEYS = ("motor", "gloss")
 WORD_KEYS = ("is", "gloss")
 CONNECTIVE = "and"
 
-_NULL = "tag:yaml.org,2002:null"
+MAX_FILE_BYTES = 64 * 2**20
+"""A lexicon file larger than this is refused before it is read (a 100,000-word lexicon is
+6.5 MB; reading takes about 30 times the file's size in memory)."""
+
+CODE_OF_KIND = {
+    Kind.SYNTAX: "E001",
+    Kind.ENCODING: "E014",
+    Kind.TYPE: "E002",
+    Kind.UNKNOWN_KEY: "E003",
+    Kind.DUPLICATE: "E007",
+    Kind.FEATURE: "E017",
+    Kind.MISSING: "E012",
+    Kind.VALUE: "E002",
+}
+"""The lexicon's diagnostic code for each kind of problem the YAML reader finds."""
+
 _TOKEN = re.compile(r"\S+")
 _PLAIN_DESCRIPTION = re.compile(r"[A-Z][A-Z0-9_]*(?: and [A-Z][A-Z0-9_]*)*")
 _SHORT_FORMS = {
@@ -46,40 +78,61 @@ class ParsedFile:
     diagnostics: list[Diagnostic] = field(default_factory=list)
 
 
-def parse_file(path: Path, shown_as: str | None = None, phases: Phases | None = None) -> ParsedFile:
-    """Parse one lexicon file; ``shown_as`` is the path printed in diagnostics."""
+def parse_file(
+    path: Path | None,
+    shown_as: str | None = None,
+    phases: Phases | None = None,
+    *,
+    max_bytes: int = MAX_FILE_BYTES,
+) -> ParsedFile:
+    """Parse one lexicon file (standard input when ``path`` is None); ``shown_as`` is the path
+    printed in diagnostics."""
     shown = shown_as or str(path)
     try:
         with phases("read") if phases else nullcontext():
-            data = path.read_bytes()
-    except OSError as error:
+            data = read_bytes(path, limit=max_bytes) if path is not None else _stdin(max_bytes)
+    except InputError as error:
+        return _unreadable(shown, error.problem)
+    text, problems = decode(data)
+    if text is None:
         parsed = ParsedFile(Source(path=shown))
-        reason = error.strerror or str(error)
-        parsed.diagnostics.append(
-            Diagnostic(
-                code="E014",
-                position=Position(file=shown, line=1, column=1),
-                message=f"cannot read the file: {reason}",
-                hint="check the path and its permissions",
-            )
-        )
-        return parsed
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        parsed = ParsedFile(Source(path=shown))
-        line = data.count(b"\n", 0, error.start) + 1
-        column = error.start - (data.rfind(b"\n", 0, error.start) + 1) + 1
-        parsed.diagnostics.append(
-            Diagnostic(
-                code="E014",
-                position=Position(file=shown, line=line, column=column),
-                message=f"the file is not UTF-8 text (byte 0x{data[error.start]:02x})",
-                hint="save the file as UTF-8",
-            )
-        )
+        parsed.diagnostics.extend(_diagnostic(shown, problem) for problem in problems)
         return parsed
     return parse_text(text, shown, phases)
+
+
+def _stdin(max_bytes: int) -> bytes:
+    data = sys.stdin.buffer.read(max_bytes + 1)
+    if len(data) > max_bytes:
+        raise InputError("<stdin>", f"is more than the {max_bytes:,} bytes allowed")
+    return data
+
+
+def _unreadable(shown: str, problem: str) -> ParsedFile:
+    parsed = ParsedFile(Source(path=shown))
+    parsed.diagnostics.append(
+        Diagnostic(
+            code="E014",
+            position=Position(file=shown, line=1, column=1),
+            message=f"cannot read the file: {problem}",
+            hint="check the path and its permissions",
+        )
+    )
+    return parsed
+
+
+def _diagnostic(file: str, problem: Problem) -> Diagnostic:
+    notes = tuple(
+        Note(position=Position(file=file, line=line, column=column), message=message)
+        for line, column, message in problem.notes
+    )
+    return Diagnostic(
+        code=CODE_OF_KIND[problem.kind],
+        position=Position(file=file, line=problem.line, column=problem.column),
+        message=problem.message,
+        hint=problem.hint,
+        notes=notes,
+    )
 
 
 def parse_text(text: str, shown_as: str, phases: Phases | None = None) -> ParsedFile:
@@ -104,19 +157,13 @@ class _Walker:
 
     # -- positions and diagnostics -------------------------------------------------------------
 
-    def where(self, node: yaml.Node) -> dict[str, str | int]:
-        """The ``file``, ``line`` and ``column`` fields of a word written at ``node``."""
-        mark = node.start_mark
-        return {"file": self.file, "line": mark.line + 1, "column": mark.column + 1}
-
-    def at(self, node: yaml.Node) -> Position:
-        mark = node.start_mark
-        return Position(file=self.file, line=mark.line + 1, column=mark.column + 1)
+    def at(self, node: Node) -> Position:
+        return Position(file=self.file, line=node.line, column=node.column)
 
     def report(
         self,
         code: str,
-        node: yaml.Node | Position,
+        node: Node | Position,
         message: str,
         hint: str = "",
         notes: tuple[Note, ...] = (),
@@ -126,60 +173,53 @@ class _Walker:
             Diagnostic(code=code, position=position, message=message, hint=hint, notes=notes)
         )
 
+    def problems(self, problems: list[Problem]) -> None:
+        self.parsed.diagnostics.extend(_diagnostic(self.file, problem) for problem in problems)
+
     # -- the file ------------------------------------------------------------------------------
 
     def walk(self, text: str, phases: Phases) -> ParsedFile:
-        try:
-            with phases("parse"):
-                root = yaml.compose(text, Loader=yaml.CSafeLoader)
-        except yaml.MarkedYAMLError as error:
-            self._syntax_error(error, text)
-            return self.parsed
-        except yaml.YAMLError as error:  # a reader error: a character YAML does not allow
-            position = getattr(error, "position", 0)
-            line = text.count("\n", 0, position) + 1
-            column = position - (text.rfind("\n", 0, position) + 1) + 1
-            self.report(
-                "E001",
-                Position(file=self.file, line=line, column=column),
-                f"not valid YAML: {error}",
-                "remove the control character",
-            )
-            return self.parsed
+        with phases("parse"):
+            parsed = parse_lines(text)
+        self.problems(parsed.problems)
+        for line in parsed.skipped.values():  # a name on a line left out is still declared
+            key = line.split(":", 1)[0].strip()
+            if NAME_RE.fullmatch(key):
+                self.parsed.declared.setdefault(key, WordKind.DEFINED)
         with phases("models"):
-            return self.file_content(root)
+            return self.file_content(parsed.root, bool(parsed.problems))
 
-    def file_content(self, root: yaml.Node | None) -> ParsedFile:
+    def file_content(self, root: Node | None, had_problems: bool) -> ParsedFile:
         """Words and diagnostics from the root node of a file."""
-        if root is None or _is_null(root):
-            self.report(
-                "W103",
-                Position(file=self.file, line=1, column=1),
-                "the file is empty",
-                "give it a primitives: or words: section, or delete it",
-            )
+        if isinstance(root, Refused):
             return self.parsed
-        if not isinstance(root, yaml.MappingNode):
+        if root is None or (isinstance(root, Scalar) and root.is_null):
+            if not had_problems:
+                self.report(
+                    "W103",
+                    Position(file=self.file, line=1, column=1),
+                    "the file is empty",
+                    "give it a primitives: or words: section, or delete it",
+                )
+            return self.parsed
+        if not isinstance(root, Mapping):
             self.report(
                 "E002",
                 root,
-                f"the top level is {_shape(root)}; it must be a mapping",
+                f"the top level is {shape(root)}; it must be a mapping",
                 "start the file with 'primitives:' and 'words:' sections",
             )
             return self.parsed
-        sections: dict[str, yaml.Node] = {}
-        for key, value in self.mapping_items(root, TOP_KEYS, "the top level", is_section=True):
-            sections[key] = value
-        name = self.optional_text(sections.get("name"), "name")
-        about = self.optional_text(sections.get("description"), "description")
+        given, sections = self.top_level(root)
+        name = self.optional_text(given.get("name"), "name")
+        about = self.optional_text(given.get("description"), "description")
         self.parsed.source = Source(path=self.file, name=name, description=about)
         entries = [
             (section, key_node, value)
-            for section in ("primitives", "words")
-            if section in sections
-            for key_node, value in self.section_entries(sections[section], section)
+            for section, node in sections
+            for key_node, value in self.section_entries(node, section)
         ]
-        entries.sort(key=lambda entry: (entry[1].start_mark.line, entry[1].start_mark.column))
+        entries.sort(key=lambda entry: (entry[1].line, entry[1].column))
         for section, key_node, value in entries:
             if section == "primitives":
                 self.primitive(key_node, value)
@@ -194,105 +234,65 @@ class _Walker:
             )
         return self.parsed
 
-    def _syntax_error(self, error: yaml.MarkedYAMLError, text: str) -> None:
-        mark = error.problem_mark or error.context_mark
-        line, column = (mark.line + 1, mark.column + 1) if mark else (1, 1)
-        what = " ".join(part for part in (error.context, error.problem) if part)
-        hint = "check the indentation and the quoting around this position"
-        lines = text.splitlines()
-        found = lines[line - 1][column - 1 : column] if line <= len(lines) else ""
-        if found == "\t":
-            hint = "YAML does not allow tabs for indentation: indent with spaces"
-        elif "expected a single document" in what:
-            hint = "a lexicon file holds one YAML document: remove the second '---'"
-        self.report(
-            "E001",
-            Position(file=self.file, line=line, column=column),
-            f"not valid YAML: {what}",
-            hint,
-        )
+    def top_level(self, root: Mapping) -> tuple[dict[str, Node], list[tuple[str, Node]]]:
+        """The ``name:`` and ``description:`` values, and the sections to read.
 
-    # -- mappings ------------------------------------------------------------------------------
-
-    def mapping_items(
-        self, node: yaml.MappingNode, allowed: tuple[str, ...], where: str, is_section: bool = False
-    ) -> list[tuple[str, yaml.Node]]:
-        """The items of a fixed-key mapping, reporting unknown, repeated and non-text keys."""
-        seen: dict[str, yaml.Node] = {}
-        items = []
-        for key_node, value in node.value:
-            if not isinstance(key_node, yaml.ScalarNode):
-                self.report("E002", key_node, f"a key in {where} must be plain text")
+        A misspelt section (``primitive:``) is reported once and read as the section it is
+        closest to, so its words are still checked and none goes missing from the others.
+        """
+        given: dict[str, Node] = {}
+        sections: list[tuple[str, Node]] = []
+        seen: dict[str, Scalar] = {}
+        for key_node, value in root.items:
+            if not isinstance(key_node, Scalar):
+                if not isinstance(key_node, Refused):
+                    self.report("E002", key_node, "a key in the top level must be text")
                 continue
             key = key_node.value
             if key in seen:
-                first = self.at(seen[key])
-                self.report(
-                    "E007",
-                    key_node,
-                    f"{key!r} is given twice in {where}",
-                    "merge the two into one",
-                    (Note(position=first, message=f"{key!r} first given here"),),
-                )
+                self.problems([duplicate(key_node, seen[key], "the top level")])
                 continue
             seen[key] = key_node
-            if key not in allowed:
-                fragment = node.flow_style and _is_null(value) and not value.value
-                self.unknown_key(key_node, key, allowed, where, is_section, fragment)
-                continue
-            items.append((key, value))
-        return items
+            if key in SECTIONS:
+                sections.append((key, value))
+            elif key in TOP_KEYS:
+                given[key] = value
+            else:
+                problem = unknown_key(key_node, TOP_KEYS, "the top level")
+                guess = closest(key, SECTIONS)
+                if guess:
+                    sections.append((guess, value))
+                elif NAME_RE.fullmatch(key):
+                    hint = "words go inside a 'primitives:' or 'words:' section, indented under it"
+                    problem = replace(problem, hint=hint)
+                self.problems([problem])
+        return given, sections
 
-    def unknown_key(
-        self,
-        node: yaml.Node,
-        key: str,
-        allowed: tuple[str, ...],
-        where: str,
-        is_section: bool,
-        fragment: bool,
-    ) -> None:
-        guess = closest(key, allowed)
-        known = ", ".join(allowed)
-        if fragment:
-            hint = (
-                "inside {...} a comma ends a value: quote text that holds a comma, "
-                'e.g. gloss: "hand it back, frowning"'
-            )
-        elif guess:
-            hint = f"did you mean {guess!r}? ({where} takes {known})"
-        elif is_section and NAME_RE.match(key):
-            hint = "words go inside a 'primitives:' or 'words:' section, indented under it"
-        else:
-            hint = f"{where} takes {known}"
-        self.report("E003", node, f"unknown key {key!r} in {where}", hint)
-
-    def optional_text(self, node: yaml.Node | None, key: str) -> str | None:
-        if node is None:
+    def optional_text(self, node: Node | None, key: str) -> str | None:
+        if node is None or isinstance(node, Refused):
             return None
-        if isinstance(node, yaml.ScalarNode):
-            return None if _is_null(node) else node.value
-        self.report("E002", node, f"{key!r} must be text, not {_shape(node)}")
+        if isinstance(node, Scalar):
+            return None if node.is_null else node.value
+        self.report("E002", node, f"{key!r} must be text, not {shape(node)}")
         return None
 
-    def section_entries(
-        self, node: yaml.Node, section: str
-    ) -> list[tuple[yaml.ScalarNode, yaml.Node]]:
+    def section_entries(self, node: Node, section: str) -> list[tuple[Scalar, Node]]:
         """The (name, value) pairs of a ``primitives:`` or ``words:`` section."""
-        if _is_null(node):
+        if isinstance(node, Refused) or (isinstance(node, Scalar) and node.is_null):
             return []
-        if not isinstance(node, yaml.MappingNode):
+        if not isinstance(node, Mapping):
             self.report(
                 "E002",
                 node,
-                f"'{section}:' must be a mapping of words, not {_shape(node)}",
+                f"'{section}:' must be a mapping of words, not {shape(node)}",
                 f"write one word a line, indented: {_SHORT_FORMS[section]}",
             )
             return []
         entries = []
-        for key_node, value in node.value:
-            if not isinstance(key_node, yaml.ScalarNode):
-                self.report("E002", key_node, f"a word in '{section}:' must be a plain name")
+        for key_node, value in node.items:
+            if not isinstance(key_node, Scalar):
+                if not isinstance(key_node, Refused):
+                    self.report("E002", key_node, f"a word in '{section}:' must be a plain name")
                 continue
             if key_node.value == "<<":
                 self.report(
@@ -305,45 +305,60 @@ class _Walker:
             entries.append((key_node, value))
         return entries
 
+    def mapping_fields(
+        self, node: Mapping, allowed: tuple[str, ...], where: str
+    ) -> dict[str, Node]:
+        problems: list[Problem] = []
+        items = fields(node, allowed, where, problems)
+        for problem in problems:
+            if problem.kind is Kind.UNKNOWN_KEY and node.flow and _is_fragment(node, problem):
+                hint = (
+                    "inside {...} a comma ends a value: quote text that holds a comma, "
+                    'e.g. gloss: "hand it back, frowning"'
+                )
+                problem = replace(problem, hint=hint)
+            self.problems([problem])
+        return {key: value for key, _, value in items}
+
     # -- the two kinds of entry ----------------------------------------------------------------
 
-    def declare(self, key_node: yaml.ScalarNode, kind: WordKind) -> str | None:
+    def declare(self, key_node: Scalar, kind: WordKind) -> str | None:
         """Record the name; return it if it is a valid word name."""
         name = key_node.value
         self.parsed.declared.setdefault(name, kind)
-        if NAME_RE.match(name):
+        if NAME_RE.fullmatch(name):
             return name
         self.report("E011", key_node, f"{name!r} is not a word name", _name_hint(name))
         return None
 
-    def primitive(self, key_node: yaml.ScalarNode, value: yaml.Node) -> None:
+    def primitive(self, key_node: Scalar, value: Node) -> None:
         name = self.declare(key_node, WordKind.PRIMITIVE)
         motor: str | None = None
         gloss: str | None = None
-        ok = True
-        if isinstance(value, yaml.ScalarNode):
-            motor = None if _is_null(value) else value.value
-        elif isinstance(value, yaml.MappingNode):
-            fields = dict(self.mapping_items(value, PRIMITIVE_KEYS, f"primitive {key_node.value}"))
-            gloss = self.optional_text(fields.get("gloss"), "gloss")
-            given = fields.get("motor")
-            if given is None or isinstance(given, yaml.ScalarNode):
-                motor = None if given is None or _is_null(given) else given.value
-            else:
+        ok = not isinstance(value, Refused)
+        if isinstance(value, Scalar):
+            motor = None if value.is_null else value.value
+        elif isinstance(value, Mapping):
+            given_fields = self.mapping_fields(value, PRIMITIVE_KEYS, f"primitive {key_node.value}")
+            gloss = self.optional_text(given_fields.get("gloss"), "gloss")
+            given = given_fields.get("motor")
+            if given is None or isinstance(given, Scalar):
+                motor = None if given is None or given.is_null else given.value
+            elif not isinstance(given, Refused):
                 self.report(
                     "E002",
                     given,
-                    f"the motor program of {key_node.value} must be a name, not {_shape(given)}",
+                    f"the motor program of {key_node.value} must be a name, not {shape(given)}",
                 )
                 ok = False
-        else:
+        elif ok:
             hint = "a primitive's value is its motor program (e.g. 'grasp') or {motor:, gloss:}"
-            if isinstance(value, yaml.SequenceNode):
+            if isinstance(value, Seq):
                 hint += "; a word made of other words goes under 'words:'"
             self.report(
                 "E002",
                 value,
-                f"primitive {key_node.value} must map to a motor program, not {_shape(value)}",
+                f"primitive {key_node.value} must map to a motor program, not {shape(value)}",
                 hint,
             )
             ok = False
@@ -354,18 +369,20 @@ class _Walker:
                     kind=WordKind.PRIMITIVE,
                     motor=motor,
                     gloss=gloss,
-                    **self.where(key_node),
+                    file=self.file,
+                    line=key_node.line,
+                    column=key_node.column,
                 )
             )
 
-    def defined(self, key_node: yaml.ScalarNode, value: yaml.Node) -> None:
+    def defined(self, key_node: Scalar, value: Node) -> None:
         name = self.declare(key_node, WordKind.DEFINED)
         gloss: str | None = None
-        described: yaml.Node | None = value
-        if isinstance(value, yaml.MappingNode):
-            fields = dict(self.mapping_items(value, WORD_KEYS, f"word {key_node.value}"))
-            gloss = self.optional_text(fields.get("gloss"), "gloss")
-            described = fields.get("is")
+        described: Node | None = value
+        if isinstance(value, Mapping):
+            given = self.mapping_fields(value, WORD_KEYS, f"word {key_node.value}")
+            gloss = self.optional_text(given.get("gloss"), "gloss")
+            described = given.get("is")
             if described is None:
                 self.report(
                     "E012",
@@ -373,7 +390,9 @@ class _Walker:
                     f"word {key_node.value} has no 'is:'",
                     "give its description, e.g. {is: GRASP and STOP}",
                 )
-        description = self.description(key_node, described) if described is not None else None
+        if described is None or isinstance(described, Refused):
+            return
+        description = self.description(key_node, described)
         if name and description is not None:
             words, lines, columns = description
             self.parsed.words.append(
@@ -382,7 +401,9 @@ class _Walker:
                     kind=WordKind.DEFINED,
                     description=words,
                     gloss=gloss,
-                    **self.where(key_node),
+                    file=self.file,
+                    line=key_node.line,
+                    column=key_node.column,
                     description_lines=lines,
                     description_columns=columns,
                 )
@@ -391,33 +412,46 @@ class _Walker:
     # -- descriptions --------------------------------------------------------------------------
 
     def description(
-        self, key_node: yaml.ScalarNode, node: yaml.Node
+        self, key_node: Scalar, node: Node
     ) -> tuple[tuple[str, ...], tuple[int, ...], tuple[int, ...]] | None:
         """The words of a description, their lines and their columns; None after saying why not."""
         owner = key_node.value
-        if isinstance(node, yaml.ScalarNode):
-            if _is_null(node) or not node.value.strip():
-                return self.empty_description(owner, key_node if _is_null(node) else node)
+        if (
+            isinstance(node, Scalar)
+            and node.line == node.end_line
+            and _PLAIN_DESCRIPTION.fullmatch(node.value)
+        ):  # the common case, fast: every word is a name, positions by arithmetic
+            words = tuple(node.value.split(" and "))
+            column = node.column + (1 if node.style in ('"', "'") else 0)
+            columns = []
+            for word in words:
+                columns.append(column)
+                column += len(word) + 5
+            return words, (node.line,) * len(words), tuple(columns)
+        if isinstance(node, Scalar):
+            if node.is_null or not node.value.strip():
+                return self.empty_description(owner, key_node if node.is_null else node)
             tokens = self.split_description(owner, node)
-        elif isinstance(node, yaml.SequenceNode):
-            if not node.value:
+        elif isinstance(node, Seq):
+            if not node.items:
                 return self.empty_description(owner, node)
             tokens = []
-            for item in node.value:
-                if not isinstance(item, yaml.ScalarNode):
+            for item in node.items:
+                if isinstance(item, Refused):
+                    return None
+                if not isinstance(item, Scalar):
                     self.report(
                         "E002",
                         item,
-                        f"an item of {owner}'s description must be a word, not {_shape(item)}",
+                        f"an item of {owner}'s description must be a word, not {shape(item)}",
                     )
                     return None
-                mark = item.start_mark
-                tokens.append((item.value, (mark.line + 1, mark.column + 1)))
+                tokens.append((item.value, (item.line, item.column)))
         else:
             self.report(
                 "E002",
                 node,
-                f"the description of {owner} must be 'A and B' or a list, not {_shape(node)}",
+                f"the description of {owner} must be 'A and B' or a list, not {shape(node)}",
                 "write KEEP: GRASP and STOP, or KEEP: [GRASP, STOP]",
             )
             return None
@@ -425,7 +459,7 @@ class _Walker:
             return None
         ok = True
         for token, (line, column) in tokens:
-            if NAME_RE.match(token):
+            if NAME_RE.fullmatch(token):
                 continue
             ok = False
             hint = "give one word per list item" if " " in token.strip() else _name_hint(token)
@@ -440,7 +474,7 @@ class _Walker:
         words = tuple(token for token, _ in tokens)
         return words, tuple(at[0] for _, at in tokens), tuple(at[1] for _, at in tokens)
 
-    def empty_description(self, owner: str, node: yaml.Node) -> None:
+    def empty_description(self, owner: str, node: Node) -> None:
         self.report(
             "E010",
             node,
@@ -449,28 +483,20 @@ class _Walker:
         )
 
     def split_description(
-        self, owner: str, node: yaml.ScalarNode
+        self, owner: str, node: Scalar
     ) -> list[tuple[str, tuple[int, int]]] | None:
         """Split ``A and B and C`` into words with their positions.
 
         Positions are exact for a one-line plain or quoted scalar; for a scalar spread over
         several lines every word gets the scalar's own position.
         """
-        start = node.start_mark
-        single_line = start.line == node.end_mark.line
-        offset = 1 if node.style in ('"', "'") else 0  # libyaml gives plain scalars style ""
-        line, column = start.line + 1, start.column + 1 + offset
-        if single_line and _PLAIN_DESCRIPTION.fullmatch(node.value):  # the common case, fast
-            tokens = []
-            for word in node.value.split(" and "):
-                tokens.append((word, (line, column)))
-                column += len(word) + 5
-            return tokens
+        single_line = node.line == node.end_line
+        offset = 1 if node.style in ('"', "'") else 0
         tokens = []
         for index, match in enumerate(_TOKEN.finditer(node.value)):
             token = match.group()
-            column = start.column + 1 + (offset + match.start() if single_line else 0)
-            where = (start.line + 1, column)
+            column = node.column + (offset + match.start() if single_line else 0)
+            where = (node.line, column)
             expect_word = index % 2 == 0
             if expect_word and token == CONNECTIVE:
                 return self.bad_description(owner, where, "expected a word, found 'and'")
@@ -491,9 +517,8 @@ class _Walker:
                     return self.bad_description(owner, where, f"{token!r} ends in a comma")
                 tokens.append((token, where))
         if node.value.split()[-1] == CONNECTIVE:
-            end = node.end_mark
             return self.bad_description(
-                owner, (end.line + 1, end.column + 1), "the description ends in 'and'"
+                owner, (node.end_line, node.end_column), "the description ends in 'and'"
             )
         return tokens
 
@@ -508,6 +533,14 @@ class _Walker:
         self.report("E013", position, f"in the description of {owner}: {problem}", hint)
 
 
+def _is_fragment(node: Mapping, problem: Problem) -> bool:
+    """Whether the unknown key is a bare fragment of text after a comma inside ``{...}``."""
+    for key_node, value in node.items:
+        if key_node.line == problem.line and key_node.column == problem.column:
+            return isinstance(value, Scalar) and value.is_null and not value.value
+    return False
+
+
 def _name_hint(text: str) -> str:
     """What a word name looks like, and the name ``text`` was probably meant to be.
 
@@ -515,17 +548,10 @@ def _name_hint(text: str) -> str:
     "did you mean 'MOVE_ARM'?"
     """
     hint = "word names are upper-case letters, digits and '_', starting with a letter"
+    if text.strip() != text and NAME_RE.fullmatch(text.strip()):
+        return (
+            "a name holds no spaces or line breaks (a '|' key keeps its newline): "
+            f"did you mean {text.strip()!r}?"
+        )
     upper = re.sub(r"[^A-Z0-9_]", "_", text.upper())
-    return f"{hint}: did you mean {upper!r}?" if NAME_RE.match(upper) else hint
-
-
-def _is_null(node: yaml.Node) -> bool:
-    return isinstance(node, yaml.ScalarNode) and node.tag == _NULL
-
-
-def _shape(node: yaml.Node) -> str:
-    if isinstance(node, yaml.MappingNode):
-        return "a mapping"
-    if isinstance(node, yaml.SequenceNode):
-        return "a list"
-    return f"the text {node.value!r}"
+    return f"{hint}: did you mean {upper!r}?" if NAME_RE.fullmatch(upper) else hint

@@ -1,25 +1,45 @@
-"""``kb validate``, ``kb levels``, ``kb expand`` and ``kb graph``: reading and checking lexicons."""
+"""``kb validate``, ``kb levels``, ``kb expand``, ``kb graph`` and ``kb init``: lexicons."""
 
 from __future__ import annotations
 
+from itertools import islice
 from pathlib import Path
 
 import click
 
-from kb.cli.common import echo_json, format_option, load_base, paths_argument, word_argument
+from kb.cli.common import echo_json, format_option, paths_argument, word_argument
 from kb.diagnostics import CODES
-from kb.load import read
-from kb.render import to_dot, to_mermaid
+from kb.expansion import MAX_EXPANSION
+from kb.formats import github_annotation, to_sarif
+from kb.knowledge import KnowledgeBase
+from kb.load import load, read
+from kb.render import to_dot, to_json, to_mermaid
+from kb.starter import write_starter
 from sim.names import MOTOR_PROGRAM_NAMES
+
+SHOWN_INDENT = 32
+"""Tree lines deeper than this are indented no further, their depth written out instead."""
+
+no_motors_option = click.option(
+    "--no-motors",
+    is_flag=True,
+    help="Accept primitives whose motor program is not given yet (what kb ground writes).",
+)
+
+
+def _load(paths: tuple[Path, ...], no_motors: bool) -> KnowledgeBase:
+    return load(
+        paths or None,
+        motors=None if no_motors else MOTOR_PROGRAM_NAMES,
+        require_motors=not no_motors,
+    )
 
 
 @click.command()
 @paths_argument
-@format_option("text", "json")
+@format_option("text", "json", "sarif", "github")
 @click.option("--strict", is_flag=True, help="Warnings count as problems (exit 1).")
-@click.option(
-    "--no-motors", is_flag=True, help="Accept primitives whose motor program is not given yet."
-)
+@no_motors_option
 @click.option(
     "--dictionary", is_flag=True, help="A dictionary: words may define each other in cycles."
 )
@@ -34,10 +54,11 @@ def validate(
     list_codes: bool,
     timings: bool,
 ) -> None:
-    """Find every problem in a lexicon (files or directories of *.yaml).
+    """Find every problem in a lexicon (files or directories of *.yaml; - for standard input).
 
-    Prints each as path:line:col: CODE message, with a hint, then a summary line. Exit 0 when
-    clean, 1 when problems were found, 2 for a usage error.
+    Prints each as path:line:col: CODE message, with a hint, then a summary line; or the
+    report as JSON, SARIF 2.1.0 or GitHub annotations. Exit 0 when clean, 1 when problems were
+    found, 2 for a usage error.
     """
     if list_codes:
         for code, meaning in CODES.items():
@@ -55,6 +76,12 @@ def validate(
             click.echo(f"{phase:<8} {seconds:8.3f} s", err=True)
     if output_format == "json":
         echo_json(report.as_json())
+    elif output_format == "sarif":
+        echo_json(to_sarif(report))
+    elif output_format == "github":
+        for diagnostic in report.diagnostics:
+            click.echo(github_annotation(diagnostic))
+        click.echo(report.summary(), err=True)
     else:
         for diagnostic in report.diagnostics:
             click.echo(diagnostic.format())
@@ -66,9 +93,10 @@ def validate(
 @click.command()
 @paths_argument
 @format_option("text", "json")
-def levels(paths: tuple[Path, ...], output_format: str) -> None:
+@no_motors_option
+def levels(paths: tuple[Path, ...], output_format: str, no_motors: bool) -> None:
     """The curriculum: one line a level (BG, HG1, HG2, ...), words in declaration order."""
-    base = load_base(paths)
+    base = _load(paths, no_motors)
     if output_format == "json":
         echo_json(
             {
@@ -88,22 +116,70 @@ def levels(paths: tuple[Path, ...], output_format: str) -> None:
 @word_argument
 @paths_argument
 @format_option("text", "json")
-def expand(word: str, paths: tuple[Path, ...], output_format: str) -> None:
-    """What WORD means in primitives: its tree, indented, and the primitive sequence."""
-    base = load_base(paths)
+@no_motors_option
+@click.option(
+    "--depth", type=click.IntRange(min=0), default=None, help="Show the tree to this depth only."
+)
+@click.option(
+    "--limit",
+    type=click.IntRange(min=1, max=MAX_EXPANSION),
+    default=1000,
+    show_default=True,
+    help="Show at most this many tree lines and primitives of the sequence.",
+)
+def expand(
+    word: str,
+    paths: tuple[Path, ...],
+    output_format: str,
+    no_motors: bool,
+    depth: int | None,
+    limit: int,
+) -> None:
+    """What WORD means in primitives: its tree, indented, and the primitive sequence.
+
+    Sizes come from the lexicon's graph, so a word whose expansion runs to billions of
+    primitives is shown in part (--limit, --depth) with a note of its whole size.
+    """
+    base = _load(paths, no_motors)
     expansion = base.expand(word)
     if output_format == "json":
-        echo_json({**expansion.as_json(), "level": base.level_of(word)})
+        echo_json({**expansion.as_json(limit, max_depth=depth), "level": base.level_of(word)})
         return
-    for depth, node in expansion.tree.walk():
-        click.echo(f"{'  ' * depth}{node.word}")
-    click.echo(f"sequence: {' '.join(expansion.sequence)}")
+    shown = 0
+    for at, node in islice(expansion.tree.walk(depth), limit):
+        shown += 1
+        indent = "  " * min(at, SHOWN_INDENT) + (f"[depth {at}] " if at > SHOWN_INDENT else "")
+        click.echo(f"{indent}{node.word}")
+    if shown < expansion.tree_size:
+        click.echo(
+            f"… {shown:,} of the tree's {expansion.tree_size:,} nodes shown "
+            "(--depth, --limit show other parts)"
+        )
+    sequence = expansion.head(limit)
+    more = f" … ({expansion.size:,} primitives in all)" if len(sequence) < expansion.size else ""
+    click.echo(f"sequence: {' '.join(sequence)}{more}")
+    if more:
+        click.echo(f"primitives: {' '.join(expansion.primitives)}")
 
 
 @click.command()
 @paths_argument
-@format_option("dot", "mermaid", default="dot")
-def graph(paths: tuple[Path, ...], output_format: str) -> None:
-    """The dependency graph (description word -> defined word), levels as ranks."""
-    base = load_base(paths)
-    click.echo(to_dot(base) if output_format == "dot" else to_mermaid(base))
+@format_option("dot", "mermaid", "json", default="dot")
+@no_motors_option
+def graph(paths: tuple[Path, ...], output_format: str, no_motors: bool) -> None:
+    """The dependency graph (description word -> defined word), levels as ranks; JSON is
+    networkx's node-link format."""
+    base = _load(paths, no_motors)
+    if output_format == "json":
+        echo_json(to_json(base))
+    else:
+        click.echo(to_dot(base) if output_format == "dot" else to_mermaid(base))
+
+
+@click.command()
+@click.argument("directory", type=click.Path(file_okay=False, path_type=Path), default=".")
+@click.option("--force", is_flag=True, help="Replace an existing lexicon.yaml.")
+def init(directory: Path, force: bool) -> None:
+    """Write a small starter lexicon, with comments that explain the format, into DIRECTORY."""
+    path = write_starter(directory, force=force)
+    click.echo(f"wrote {path}; check it with: kb validate {path}")

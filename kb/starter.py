@@ -1,0 +1,53 @@
+"""``kb init``: a small starter lexicon whose comments explain the format."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from groundwork.errors import OutputExistsError
+from groundwork.files import write_text
+
+STARTER_NAME = "lexicon.yaml"
+
+STARTER = """\
+# A lexicon: the words a robot learns, each grounded in its motor programs.
+# Check it with `kb validate`; see its curriculum with `kb levels`, a word with `kb expand WORD`.
+#
+# Word names are upper case (letters, digits and _, starting with a letter). Every file may
+# give a name and a one-line description of itself.
+name: my-lexicon
+description: A starter lexicon; replace these words with your own.
+
+# Primitives are grounded directly: each names the robot's motor program that performs it
+# (`kb validate` says which programs the robot has). The short form is NAME: program; the
+# long form adds a gloss, a note for people: NAME: {motor: program, gloss: ...}.
+primitives:
+  GRASP:   {motor: grasp, gloss: close the hand around the object}
+  RELEASE: {motor: release, gloss: open the hand}
+  PUSH:    push
+  PULL:    pull
+  STOP:    stop
+  SMILE:   smile
+
+# Defined words are grounded through other words: a description lists, in the order the
+# robot runs them, the words a word is made of, joined by 'and' (or as a list [A, B]).
+# A word's level is one more than the highest level in its description: these two are at
+# level 1 (HG1), made of primitives only (level 0, BG).
+words:
+  KEEP: GRASP and STOP
+  GIVE: {is: GRASP and PUSH and RELEASE, gloss: take the object and hand it away}
+  # A word may use other defined words, at any depth (no cycles): TAKE is at level 2 (HG2).
+  TAKE: [PULL, KEEP, SMILE]
+"""
+"""The starter lexicon's text (``kb validate`` finds no problem in it)."""
+
+
+def write_starter(directory: Path, *, force: bool = False) -> Path:
+    """Write the starter lexicon into ``directory`` (made if needed) and return its path.
+
+    Raises ``OutputExistsError`` if the file exists and ``force`` is False.
+    """
+    path = Path(directory) / STARTER_NAME
+    if path.exists() and not force:
+        raise OutputExistsError(path, "lexicon")
+    return write_text(path, STARTER)

@@ -1,0 +1,4 @@
+primitives:
+  GRASP: grasp
+words  # <- E001
+  KEEP: GRASP

@@ -1,0 +1,123 @@
+"""Bounded work: expansions are counted from the DAG, never flattened unless asked, and then
+only under a ceiling; hostile lexicons end in a diagnostic, never a hang or a MemoryError."""
+
+import os
+import time
+
+import pytest
+
+import kb
+from kb.cli import cli
+
+
+def doubling(levels: int = 60) -> str:
+    """X1: X0 and X0, ..., a 1.2 KB lexicon whose top word expands to 2**60 primitives."""
+    lines = ["primitives:", "  X0: grasp", "words:"]
+    lines += [f"  X{i}: X{i - 1} and X{i - 1}" for i in range(1, levels + 1)]
+    return "\n".join(lines) + "\n"
+
+
+def chain(depth: int) -> str:
+    """C1: C0 and C0, C2: C1 and C0, ...: a tree as deep as the lexicon is long."""
+    lines = ["primitives:", "  C0: grasp", "words:", "  C1: C0 and C0"]
+    lines += [f"  C{i}: C{i - 1} and C0" for i in range(2, depth + 1)]
+    return "\n".join(lines) + "\n"
+
+
+def test_sizes_and_primitive_sets_come_from_the_dag_exactly():
+    base = kb.loads(doubling())
+    assert base.expansion_size("X60") == 2**60
+    assert base.tree_size("X60") == 2**61 - 1
+    assert base.primitive_set("X60") == ("X0",)
+    expansion = base.expand("X60")
+    assert (expansion.size, expansion.primitives) == (2**60, ("X0",))
+    assert expansion.head(3) == ("X0", "X0", "X0")
+    assert base.stats("X60").expansion_size == 2**60
+
+
+def test_a_sequence_past_the_ceiling_is_refused_before_any_work():
+    base = kb.loads(doubling())
+    start = time.perf_counter()
+    with pytest.raises(kb.ExpansionTooLongError) as caught:
+        _ = base.expand("X60").sequence
+    assert time.perf_counter() - start < 1
+    message = str(caught.value)
+    assert "X60" in message and "1,152,921,504,606,846,976" in message
+    assert caught.value.exit_code == 1
+
+
+def test_the_ceiling_is_configurable():
+    base = kb.loads(doubling(12), max_expansion=4096)
+    assert len(base.expand("X12").sequence) == 4096
+    with pytest.raises(kb.ExpansionTooLongError):
+        _ = base.expand("X12", max_length=100).sequence
+    small = kb.loads(doubling(12), max_expansion=10)
+    assert small.expand("X3").sequence == ("X0",) * 8
+    with pytest.raises(kb.ExpansionTooLongError, match="X4 is 16 primitives long"):
+        _ = small.expand("X4").sequence
+
+
+def test_the_sequence_streams_in_order():
+    base = kb.loads("primitives: {A: grasp, B: stop}\nwords: {K: A and B, L: K and B and K}\n")
+    assert list(base.sequence("L")) == ["A", "B", "B", "A", "B"]
+    assert base.expand("L").sequence == ("A", "B", "B", "A", "B")
+    assert base.primitive_set("L") == ("A", "B")
+
+
+def test_kb_expand_of_a_doubling_lexicon_prints_a_bounded_part(runner, write):
+    path = write(doubling())
+    result = runner.invoke(cli, ["expand", "X60", str(path), "--limit", "20"])
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    assert len(lines) == 23
+    assert lines[-3].startswith("… 20 of the tree's 2,305,843,009,213,693,951 nodes shown")
+    assert lines[-2] == "sequence: " + " ".join(["X0"] * 20) + (
+        " … (1,152,921,504,606,846,976 primitives in all)"
+    )
+    assert lines[-1] == "primitives: X0"
+
+
+def test_kb_expand_of_a_20000_deep_chain_prints_kilobytes_not_800_mb(runner, write):
+    path = write(chain(20_000))
+    result = runner.invoke(cli, ["expand", "C20000", str(path)])
+    assert result.exit_code == 0
+    assert len(result.output) < 200_000
+    assert "[depth 33] C19967" in result.output
+    assert "(20,001 primitives in all)" in result.output
+
+
+def test_kb_expand_json_says_what_it_left_out(runner, write):
+    import json
+
+    path = write(doubling())
+    data = json.loads(runner.invoke(cli, ["expand", "X60", str(path), "--format", "json",
+                                          "--limit", "5", "--depth", "2"]).output)  # fmt: skip
+    assert data["size"] == 2**60 and data["truncated"] is True
+    assert [node["depth"] for node in data["tree"]] == [0, 1, 2, 2, 1]
+    assert len(data["sequence"]) == 5
+
+
+def test_a_block_scalar_key_with_a_trailing_newline_is_a_clean_diagnostic(write):
+    path = write("primitives:\n  ? |\n    GRASP\n  : grasp\nwords:\n  KEEP: GRASP\n")
+    report = kb.validate([path])
+    codes = [(d.code, d.position.line) for d in report.errors]
+    assert ("E011", 2) in codes
+    e011 = next(d for d in report.errors if d.code == "E011")
+    assert "did you mean 'GRASP'?" in e011.hint
+
+
+def test_a_fifo_given_as_a_lexicon_is_refused_without_hanging(runner, tmp_path):
+    fifo = tmp_path / "lexicon.yaml"
+    os.mkfifo(fifo)
+    start = time.perf_counter()
+    result = runner.invoke(cli, ["validate", str(fifo)])
+    assert time.perf_counter() - start < 5
+    assert result.exit_code == 1
+    assert "E014 cannot read the file" in result.output and "not a regular file" in result.output
+
+
+def test_a_file_over_the_size_limit_is_one_diagnostic_before_it_is_read(write):
+    path = write(doubling())
+    report = kb.read([path], max_bytes=1000).report
+    assert [d.code for d in report.diagnostics] == ["E014"]
+    assert "more than the 1,000 allowed" in report.diagnostics[0].message
