@@ -6,23 +6,44 @@
 Each lexicon has a tenth of its words as primitives and the rest spread over ``--depth``
 levels; a word at level k names one word of level k - 1 and 1-4 more, mostly primitives
 (descriptions of 2-5 words). Reported per size: the time of each phase of ``kb validate``
-(read, parse, models, graph, checks), of loading, of computing the levels and of expanding
-every word; then the same lexicon with ``--errors`` mistakes sprinkled in, all of which must be
-reported. Targets (issue 2): at 100k words validate < 3 s, levels + expand all < 5 s, 1,000
-errors reported < 10 s.
+(read, parse, models, graph, checks) beside the floor measured in the same run, the bare
+libyaml compose of the same file (``yaml.compose`` with ``CSafeLoader``, the cyclic collector
+paused as ``kb`` pauses it); loading, the levels, and every word's expansion size and primitive
+set (bottom-up from the DAG); the peak memory of ``kb validate`` in a fresh process beside the
+file's size; then the same lexicon with ``--errors`` mistakes sprinkled in, all of which must be
+reported. Last, the doubling lexicon (X1: X0 and X0, ..., X60: X59 and X59): the peak memory
+of ``kb validate`` and ``kb expand X60`` on it.
+
+Targets: at 100k words validate <= 3x the compose floor (issue 14) and peak memory <= 30x the
+file (issue 9); levels + expansions < 5 s, 1,000 errors reported < 10 s (issue 2).
 """
 
 from __future__ import annotations
 
 import argparse
+import gc
 import random
+import subprocess
+import sys
 import tempfile
 import time
 from collections import Counter
 from pathlib import Path
 
+import yaml
+
 import kb
 from sim.names import MOTOR_PROGRAM_NAMES
+
+_PEAK = """
+import resource, sys
+from kb.cli import cli
+try:
+    cli.main(sys.argv[1:], prog_name="kb", standalone_mode=False)
+except SystemExit:
+    pass
+print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)
+"""
 
 ERROR_KINDS = ("undefined", "duplicate", "bad_name", "motor", "self_cycle", "empty", "syntax")
 EXPECTED_CODE = {
@@ -120,11 +141,32 @@ def sprinkle(
     return "\n".join(lines) + "\n", Counter(EXPECTED_CODE[kind] for kind in kinds)
 
 
+def compose_floor(path: Path) -> float:
+    """Seconds of the bare libyaml compose of the file (text read first, collector paused)."""
+    text = path.read_text(encoding="utf-8")
+    gc.disable()
+    try:
+        start = time.perf_counter()
+        yaml.compose(text, Loader=yaml.CSafeLoader)
+        return time.perf_counter() - start
+    finally:
+        gc.enable()
+
+
+def peak_memory(*arguments: str) -> int:
+    """Peak resident memory (bytes) of a fresh process running ``kb ARGUMENTS``."""
+    run = subprocess.run(
+        [sys.executable, "-c", _PEAK, *arguments], capture_output=True, text=True, check=False
+    )
+    return int(run.stderr.strip().splitlines()[-1]) * 1024
+
+
 def measure(path: Path) -> dict[str, float]:
+    figures = {"compose floor": compose_floor(path)}
     start = time.perf_counter()
     reading = kb.read([path], motors=MOTOR_PROGRAM_NAMES)
-    figures = {f"validate.{phase}": s for phase, s in reading.seconds.items()}
     figures["validate"] = time.perf_counter() - start
+    figures.update({f"validate.{phase}": s for phase, s in reading.seconds.items()})
     assert reading.report.ok, reading.report.summary()
 
     start = time.perf_counter()
@@ -134,12 +176,26 @@ def measure(path: Path) -> dict[str, float]:
     levels = base.levels
     figures["levels"] = time.perf_counter() - start
     start = time.perf_counter()
-    expanded = sum(len(expansion.sequence) for expansion in base.expansions().values())
-    figures["expand_all"] = time.perf_counter() - start
-    figures["load+levels+expand"] = figures["load"] + figures["levels"] + figures["expand_all"]
+    expanded = 0
+    for level in levels:
+        for name in level.words:
+            expanded += base.expansion_size(name)
+            base.primitive_set(name)
+    figures["expansions"] = time.perf_counter() - start
+    figures["load+levels+expansions"] = figures["load"] + figures["levels"] + figures["expansions"]
     figures["n_levels"] = len(levels)
     figures["primitives_expanded"] = expanded
     return figures
+
+
+def doubling(path: Path, levels: int = 60) -> None:
+    lines = ["primitives:", "  X0: grasp", "words:"]
+    lines += [f"  X{i}: X{i - 1} and X{i - 1}" for i in range(1, levels + 1)]
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
+def _mb(size: float) -> str:
+    return f"{size / 2**20:7.1f} MB"
 
 
 def main() -> None:
@@ -161,15 +217,28 @@ def main() -> None:
                 f"\n{size:,} words ({len(primitives):,} primitives, {figures['n_levels']} levels, "
                 f"{figures['primitives_expanded']:,} primitives in all expansions)"
             )
+            ratio = figures["validate"] / figures["compose floor"]
+            print(
+                f"  {'validate':<24} {figures['validate']:7.3f} s   floor (bare compose) "
+                f"{figures['compose floor']:.3f} s: {ratio:.2f}x (target <= 3x)"
+            )
             for key in (
-                "validate",
                 *(k for k in figures if k.startswith("validate.")),
                 "load",
                 "levels",
-                "expand_all",
-                "load+levels+expand",
+                "expansions",
+                "load+levels+expansions",
             ):
-                print(f"  {key:<20} {figures[key]:7.3f} s")
+                print(f"  {key:<24} {figures[key]:7.3f} s")
+            size_on_disk = clean.stat().st_size
+            peak = peak_memory("validate", str(clean))
+            baseline = peak_memory("validate", "--codes")
+            print(
+                f"  {'validate peak memory':<24} {_mb(peak)}   file {_mb(size_on_disk)}: "
+                f"{peak / size_on_disk:.1f}x (target <= 30x); "
+                f"{(peak - baseline) / size_on_disk:.1f}x above the {_mb(baseline).strip()} "
+                "of starting kb"
+            )
 
             text, expected = sprinkle(
                 primitives, descriptions, min(args.errors, len(descriptions)), args.seed
@@ -184,6 +253,17 @@ def main() -> None:
             print(
                 f"  with {sum(expected.values()):,} errors: all {len(report.errors):,} reported "
                 f"in {elapsed:.3f} s ({', '.join(f'{c} x{n}' for c, n in sorted(found.items()))})"
+            )
+
+        path = Path(tmp) / "doubling.yaml"
+        doubling(path)
+        print(f"\ndoubling lexicon ({path.stat().st_size:,} bytes, X60 = 2**60 primitives)")
+        for arguments in (("validate",), ("expand", "X60", "--limit", "1000")):
+            start = time.perf_counter()
+            peak = peak_memory(*arguments, str(path))
+            print(
+                f"  kb {' '.join(arguments):<24} peak {_mb(peak)}, "
+                f"{time.perf_counter() - start:.2f} s (process included)"
             )
 
 

@@ -301,9 +301,10 @@ def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) 
         kind = type(event)
         if kind is scalar_event:
             mark, end = event.start_mark, event.end_mark
+            line = mark.line + 1
             node: Node = Scalar(
-                mark.line + 1, mark.column + 1, event.value, event.style or "",
-                end.line + 1, end.column + 1,
+                line, mark.column + 1, event.value, event.style or "",
+                line if end.line == mark.line else end.line + 1, end.column + 1,
             )  # fmt: skip
             if event.tag is not None or event.anchor is not None:
                 _feature(event, problems)

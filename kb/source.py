@@ -186,8 +186,9 @@ class _Walker:
             key = line.split(":", 1)[0].strip()
             if NAME_RE.fullmatch(key):
                 self.parsed.declared.setdefault(key, WordKind.DEFINED)
+        root, parsed.root = parsed.root, None  # so that the walk can let nodes go
         with phases("models"):
-            return self.file_content(parsed.root, bool(parsed.problems))
+            return self.file_content(root, bool(parsed.problems))
 
     def file_content(self, root: Node | None, had_problems: bool) -> ParsedFile:
         """Words and diagnostics from the root node of a file."""
@@ -214,17 +215,15 @@ class _Walker:
         name = self.optional_text(given.get("name"), "name")
         about = self.optional_text(given.get("description"), "description")
         self.parsed.source = Source(path=self.file, name=name, description=about)
-        entries = [
-            (section, key_node, value)
-            for section, node in sections
-            for key_node, value in self.section_entries(node, section)
-        ]
-        entries.sort(key=lambda entry: (entry[1].line, entry[1].column))
-        for section, key_node, value in entries:
-            if section == "primitives":
-                self.primitive(key_node, value)
-            else:
-                self.defined(key_node, value)
+        root.items = []  # the walker owns the tree: each entry is let go once it is read
+        for section, node in sorted(sections, key=lambda item: (item[1].line, item[1].column)):
+            entries = self.section_entries(node, section)
+            if isinstance(node, Mapping):
+                node.items = []
+            entries.reverse()
+            read = self.primitive if section == "primitives" else self.defined
+            while entries:
+                read(*entries.pop())
         if not self.parsed.declared and not self.parsed.diagnostics:
             self.report(
                 "W103",
