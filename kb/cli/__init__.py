@@ -23,6 +23,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "activate": ("kb.cli.network:activate", "A trained network's output for a word."),
     "replicate": ("kb.cli.network:replicate", "The paper's experiment, over many seeds."),
     "run": ("kb.cli.robot:run", "Run a word's primitives on the simulated robot."),
+    "evaluate": ("kb.cli.evaluate:evaluate", "Success rates of words on the robot over seeds."),
     "analyze": (
         "kb.cli.analysis:analyze",
         "Grounding depth of a lexicon, or a dictionary's kernel.",
