@@ -1,48 +1,101 @@
-"""How fast the robot runs: real-time factor during an episode and wall time per word.
+"""How fast the robot runs: setup time beside its target, real-time factor per word.
 
     python benchmarks/bench_sim.py                 # iCub, the paper's 14 words
     python benchmarks/bench_sim.py --robot panda
+    python benchmarks/bench_sim.py --setup-only    # only the setup figures
     python benchmarks/bench_sim.py --self-collision --words ACCEPT
 
-For each word: the wall time of the whole ``kb run WORD`` command (a fresh process: imports,
-loading the robot, the episode), and, in process, the setup time (world, robot, kinematic
-twin) and the episode's simulated time over its wall time (the real-time factor, 240 Hz
-physics in PyBullet DIRECT mode, planning included).
+Setup (the world, the robot and its kinematic twin, in process; the best of --repeat):
+- before: what every run paid before the cache held collision hulls and a twin without
+  visuals (iCub's prepared URDF loaded twice, meshes and all);
+- first run: a new cache directory, so preparing the URDF and the hulls is included;
+- after the first run: a new world and robot with the cache ready (what ``kb run`` pays),
+  against the target of 0.3 s (issue 14);
+- reused: starting another episode on a loaded robot (what a sweep such as ``kb evaluate``
+  pays per episode after the first).
+
+Per word: the wall time of the whole ``kb run WORD`` command (a fresh process: imports,
+setup, the episode) and, in process, the episode's simulated time over its wall time (the
+real-time factor, 240 Hz physics in PyBullet DIRECT mode, planning included).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import subprocess
 import sys
+import tempfile
 import time
-
-import numpy as np
+from pathlib import Path
 
 import kb
-from sim.queue import ActionQueue
+from groundwork.files import write_text
+from sim import assets
+from sim.physics import connect, native_output_silenced
 from sim.robots import ROBOTS
-from sim.run import embodiment
-from sim.scene import Scene
-from sim.world import World
+from sim.run import Simulator
+
+SETUP_TARGET = 0.3
+"""s: ``kb run``'s setup after the first run (issue 14)."""
 
 
-def episode_timing(plan: list[str], robot: str, seed: int, self_collision: bool):
-    """(setup seconds, episode wall seconds, simulated seconds, all achieved)."""
-    started = time.perf_counter()
-    scene = Scene()
-    assert scene.object is not None
-    world = World(scene, scene.object.place(np.random.default_rng(seed)))
-    body = embodiment(robot, world, self_collision)
-    queue = ActionQueue(world, body)
-    for name in plan:
-        queue.push_action(name)
-    ready = time.perf_counter()
-    records = queue.run()
-    done = time.perf_counter()
-    body.close()
-    world.close()
-    return ready - started, done - ready, world.time, all(r.achieved for r in records)
+def best(seconds: list[float]) -> float:
+    return min(seconds)
+
+
+def setup_before(repeat: int) -> float:
+    """The old setup: the prepared URDF with its full meshes, loaded for robot and twin."""
+    source, root = assets.icub_source()
+    path = str(
+        write_text(
+            Path(tempfile.mkdtemp()) / "icub.urdf", assets.prepare_urdf(source.read_text(), root)
+        )
+    )
+    times = []
+    for _ in range(repeat):
+        started = time.perf_counter()
+        clients = [connect(), connect()]
+        with native_output_silenced():
+            for client in clients:
+                client.loadURDF(path, useFixedBase=True, flags=client.URDF_MERGE_FIXED_LINKS)
+        times.append(time.perf_counter() - started)
+        for client in clients:
+            client.disconnect()
+    return best(times)
+
+
+def setup_new(robot: str, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        started = time.perf_counter()
+        simulator = Simulator(robot)
+        times.append(time.perf_counter() - started)
+        simulator.close()
+    return best(times)
+
+
+def setup_first(robot: str) -> float:
+    saved = os.environ.get(assets.CACHE_VARIABLE)
+    os.environ[assets.CACHE_VARIABLE] = tempfile.mkdtemp()
+    try:
+        return setup_new(robot, 1)
+    finally:
+        if saved is None:
+            del os.environ[assets.CACHE_VARIABLE]
+        else:
+            os.environ[assets.CACHE_VARIABLE] = saved
+
+
+def setup_reused(robot: str, repeat: int) -> float:
+    with Simulator(robot) as simulator:
+        simulator.run([], seed=0)
+        times = []
+        for seed in range(repeat):
+            started = time.perf_counter()
+            simulator.run([], seed=seed)
+            times.append(time.perf_counter() - started)
+    return best(times)
 
 
 def command_time(word: str, robot: str) -> float:
@@ -61,26 +114,41 @@ def main() -> None:
     parser.add_argument("--robot", choices=ROBOTS.names(), default="icub")
     parser.add_argument("--words", help="comma-separated words (default: all)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--repeat", type=int, default=5, help="setups timed (the best counts)")
     parser.add_argument("--self-collision", action="store_true")
+    parser.add_argument("--setup-only", action="store_true")
     args = parser.parse_args()
+
+    print(f"setup of {args.robot} (best of {args.repeat}):")
+    if args.robot == "icub":
+        print(f"  before (full meshes, twice)  {setup_before(args.repeat):6.3f} s")
+    print(f"  first run (empty cache)      {setup_first(args.robot):6.3f} s")
+    after = setup_new(args.robot, args.repeat)
+    verdict = "meets" if after <= SETUP_TARGET else "misses"
+    print(f"  after the first run          {after:6.3f} s  (target <= {SETUP_TARGET} s: {verdict})")
+    print(f"  reused, per episode          {setup_reused(args.robot, args.repeat):6.3f} s")
+    if args.setup_only:
+        return
+
     base = kb.load()
     words = args.words.split(",") if args.words else list(base.names)
-    print(f"robot {args.robot}, seed {args.seed}, self-collision {args.self_collision}")
-    print(f"{'word':<8} {'kb run':>8} {'setup':>7} {'episode':>8} {'sim':>6} {'x real':>7}  ok")
+    print(f"\nrobot {args.robot}, seed {args.seed}, self-collision {args.self_collision}")
+    print(f"{'word':<8} {'kb run':>8} {'episode':>8} {'sim':>6} {'x real':>7}  ok")
     total_sim = total_wall = 0.0
-    for word in words:
-        plan = [base[p].motor for p in base.expand(word).sequence]
-        setup, wall, simulated, ok = episode_timing(
-            plan, args.robot, args.seed, args.self_collision
-        )
-        command = command_time(word, args.robot)
-        total_sim += simulated
-        total_wall += wall
-        factor = simulated / wall if wall > 0 else float("inf")
-        print(
-            f"{word:<8} {command:7.2f}s {setup:6.2f}s {wall:7.2f}s {simulated:5.2f}s"
-            f" {factor:6.1f}x  {'yes' if ok else 'NO'}"
-        )
+    with Simulator(args.robot, self_collision=args.self_collision) as simulator:
+        for word in words:
+            plan = [base[p].motor for p in base.expand(word).sequence]
+            started = time.perf_counter()
+            episode = simulator.run(plan, seed=args.seed)
+            wall = time.perf_counter() - started
+            command = command_time(word, args.robot)
+            total_sim += episode.duration
+            total_wall += wall
+            factor = episode.duration / wall if wall > 0 else float("inf")
+            print(
+                f"{word:<8} {command:7.2f}s {wall:7.2f}s {episode.duration:5.2f}s"
+                f" {factor:6.1f}x  {'yes' if episode.achieved else 'NO'}"
+            )
     print(
         f"all episodes: {total_sim:.1f} s simulated in {total_wall:.1f} s"
         f" = {total_sim / total_wall:.1f}x real time"
