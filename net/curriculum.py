@@ -98,6 +98,7 @@ def train(
         results.append(
             LevelResult(
                 level=level,
+                patterns=len(made.inputs),
                 iterations=iterations,
                 curves=curves,
                 retention=nets.probe(probes),

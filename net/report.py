@@ -36,7 +36,9 @@ def spread(stats: Mapping[str, Any] | None, digits: int = 6) -> str:
 
 
 def table_i(summary: Summary) -> str:
-    """The paper's Table I with our mean ± sd over seeds beside its RMSE."""
+    """The paper's Table I with ours beside its RMSE: the median and interquartile range over
+    seeds, the seeds stuck at the end of the stage (with a 95 % interval), and mean ± sd, which
+    the stuck seeds dominate."""
     n = len(summary["seeds"])
     rows = [
         [
@@ -45,13 +47,55 @@ def table_i(summary: Summary) -> str:
             f"{level['learning_rate']:g}",
             f"{level['momentum']:g}",
             "—" if level["paper_rmse"] is None else f"{level['paper_rmse']:.6f}",
-            spread(level["final_rmse"]),
             f"{level['final_rmse']['median']:.6f}",
+            f"{level['final_rmse']['q1']:.6f}-{level['final_rmse']['q3']:.6f}",
+            proportion(level["stuck"]),
+            spread(level["final_rmse"]),
         ]
         for level in summary["levels"]
     ]
     header = ["stage", "iterations", "learning rate", "momentum", "paper RMSE"]
-    return markdown([*header, f"ours: mean ± sd over {n} seeds", "ours: median"], rows)
+    ours = [f"ours: median of {n} seeds", "IQR", "stuck seeds [95% CI]", "mean ± sd"]
+    return markdown([*header, *ours], rows)
+
+
+def proportion(p: Mapping[str, Any]) -> str:
+    """``count/trials (percent) [low-high]``, a proportion and its 95 % interval.
+
+    >>> proportion({"count": 35, "trials": 1000, "fraction": 0.035, "low": 0.0253, "high": 0.0483})
+    '35/1000 (3.5%) [2.5-4.8%]'
+    """
+    return (
+        f"{p['count']}/{p['trials']} ({100 * p['fraction']:.1f}%) "
+        f"[{100 * p['low']:.1f}-{100 * p['high']:.1f}%]"
+    )
+
+
+def stuck_table(summary: Summary) -> str:
+    """Per stage: the stuck seeds, the word and unit each failed on, and where that unit sits."""
+    rows = []
+    for level in summary["levels"]:
+        stuck = level["stuck"]
+        failures = ", ".join(f"{name} {count}" for name, count in stuck["failures"].items())
+        logit = stuck["median_logit"]
+        factor = stuck["median_gradient_factor"]
+        rows.append(
+            [
+                level["name"],
+                proportion(stuck),
+                failures or "—",
+                "—" if logit is None else f"{logit:.1f}",
+                "—" if factor is None else f"{factor:.1e}",
+            ]
+        )
+    header = [
+        "stage",
+        "stuck seeds [95% CI]",
+        "word/unit that failed (seeds)",
+        "median logit of that unit",
+        "median y(1-y)",
+    ]
+    return markdown(header, rows)
 
 
 def claim_table(summary: Summary) -> str:
@@ -114,6 +158,9 @@ def run_text(summary: Summary, setup: str = "") -> str:
         [
             f"## Table I{after}: final RMSE of each stage over {len(summary['seeds'])} seeds",
             table_i(summary),
+            f"## Stuck seeds{after}: an output more than 0.5 from its target at the end of "
+            "the stage",
+            stuck_table(summary),
             f"## The paper's claim{after}: RMSE below {claim['rmse']:g} after "
             f"{claim['iteration']:,} iterations of each stage",
             claim_table(summary),
@@ -149,3 +196,94 @@ def _percent(value: float) -> str:
 
 def _fraction(value: float | None) -> str:
     return "—" if value is None else f"{value:.3f}"
+
+
+def readings_table(report: Summary) -> str:
+    """Per reading: the share of seeds each of the paper's three claims holds for, all three
+    together (95 % intervals), and the verdict."""
+    rows = []
+    for row in report["readings"]:
+        claims = row["claims"]
+        verdict = "consistent" if row["consistent"] else "breaks " + ", ".join(row["breaks"])
+        if not row["consistent"] and not row["breaks"]:
+            verdict = "cannot be judged"
+        rows.append(
+            [
+                row["name"],
+                row["reading"],
+                *(_share(claims[name]) for name in claims),
+                _share(row["all_three"]),
+                verdict,
+                str(row["restarts"]["restarts"]),
+            ]
+        )
+    names = list(report["readings"][0]["claims"]) if report["readings"] else []
+    header = ["reading", "what it reads the paper as", *names, "all three", "verdict", "restarts"]
+    return markdown(header, rows)
+
+
+def readings_table_i(report: Summary) -> str:
+    """Table I beside each reading: the median final RMSE of each stage, and the seeds stuck
+    at its end."""
+    stages = list(report["readings"][0]["stages"]) if report["readings"] else []
+    first = report["readings"][0]["stages"] if report["readings"] else {}
+    paper = ["Table I (the paper, one run)"] + [
+        "—" if first[stage]["paper"] is None else f"{first[stage]['paper']:.6f}" for stage in stages
+    ]
+    rows = [paper + [""] * len(stages)]
+    for row in report["readings"]:
+        values = row["stages"]
+        rows.append(
+            [row["name"]]
+            + [f"{values[stage]['median']:.6f}" for stage in stages]
+            + [_share(values[stage]["stuck"]) for stage in stages]
+        )
+    header = ["", *(f"{s} median RMSE" for s in stages), *(f"{s} stuck" for s in stages)]
+    return markdown(header, rows)
+
+
+def readings_text(report: Summary) -> str:
+    """The readings summary: the verdicts, the paper's statement of them, Table I beside."""
+    n = report["seeds"]
+    consistent = report["consistent"]
+    if consistent:
+        conclusion = "Consistent with everything the paper reports: " + ", ".join(consistent) + "."
+    else:
+        best = max(
+            report["readings"],
+            key=lambda row: -1.0 if row["all_three"] is None else row["all_three"]["fraction"],
+        )
+        conclusion = (
+            "No reading meets all three claims in 95% of seeds. The closest, "
+            f"{best['name']!r}, meets them in {_share(best['all_three'])}"
+            + (f"; it breaks {', '.join(best['breaks'])}." if best["breaks"] else ".")
+        )
+    restarts = report["restarts"]
+    budget = report["readings"][0]["restarts"]["budget"] if report["readings"] else 0
+    restarted = (
+        f"Stuck seeds restarted up to {budget} times each: {restarts} restarts in all "
+        "(per reading in the table; the stuck seeds are those left after the restarts)."
+        if budget
+        else "No restarts: every seed is its first attempt."
+    )
+    return "\n\n".join(
+        [
+            f"# Readings of the paper on {report['lexicon']}, {n} seeds each",
+            "A claim holds for a seed or not; each cell is the share of seeds it holds for, "
+            "with its 95% Wilson interval. 'at 5,000': every stage's RMSE below 0.02 after "
+            "5,000 iterations; 'Table I': every stage ends within a factor of 2 of Table I; "
+            "'all learned': after the last stage every word's active outputs are exactly its "
+            "expansion's primitives. A reading is consistent when all three hold in 95% of "
+            "seeds.",
+            readings_table(report),
+            conclusion + " " + restarted,
+            "## Table I beside each reading: median final RMSE and stuck seeds per stage",
+            readings_table_i(report),
+        ]
+    )
+
+
+def _share(p: Mapping[str, Any] | None) -> str:
+    if p is None:
+        return "—"
+    return f"{100 * p['fraction']:.1f}% [{100 * p['low']:.1f}-{100 * p['high']:.1f}]"

@@ -22,6 +22,8 @@ class LevelResult:
     """
 
     level: Level
+    patterns: int
+    """How many patterns this level's words make (one per word; one per step with ``steps``)."""
     iterations: np.ndarray
     """The iterations of this stage at which the curves are sampled (0 first)."""
     curves: np.ndarray

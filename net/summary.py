@@ -4,13 +4,12 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
-from functools import cache
 
 import numpy as np
 
-import kb
 from kb.knowledge import Level
-from net.results import TrainingRun
+from net.results import LevelResult, TrainingRun
+from net.stuck import find_stuck
 
 CLAIM_ITERATION = 5000
 CLAIM_RMSE = 0.02
@@ -20,17 +19,44 @@ smaller than 0.02" (Section IV.A)."""
 PAPER_RMSE = {"BG": 0.005840, "HG1": 0.005620, "HG2": 0.005042}
 """The RMSE at the end of each stage, from the paper's Table I (one run, seed not given)."""
 
+PAPER_STAGES = {
+    "BG": {"PUSH", "PULL", "GRASP", "RELEASE", "STOP", "SMILE", "FROWN", "NEUTRAL"},
+    "HG1": {"GIVE", "RECEIVE", "KEEP"},
+    "HG2": {"ACCEPT", "REJECT", "PICK"},
+}
+"""The paper's words at each stage (Section IV.A): Table I is about these."""
+
 
 def paper_rmse(run: TrainingRun, level: str) -> float | None:
-    """The paper's RMSE for ``level``, if ``run`` trained the paper's (shipped) lexicon."""
-    if run.lexicon.content_hash != _shipped_hash():
-        return None
-    return PAPER_RMSE.get(level)
+    """The paper's RMSE for ``level``, if ``run`` trained the paper's words at the paper's
+    stages (whatever the invented descriptions: the shipped lexicon or its earlier version)."""
+    stages = {result.name: set(result.level.words) for result in run.levels}
+    return PAPER_RMSE.get(level) if stages == PAPER_STAGES else None
 
 
-@cache
-def _shipped_hash() -> str:
-    return kb.load().content_hash
+def rmse_scale(run: TrainingRun) -> float:
+    """What turns the recorded RMSE (over output units) into the configured one (``rmse``)."""
+    return float(np.sqrt(len(run.primitives))) if run.config.rmse == "words" else 1.0
+
+
+def stage_curve(run: TrainingRun, result: LevelResult) -> np.ndarray:
+    """(seeds, samples): a stage's RMSE during its stage over the patterns it trains on (its
+    own, and with ``rehearse`` every earlier level's too), as ``config.rmse`` says."""
+    if not run.config.rehearse:
+        return rmse_scale(run) * result.curves[:, -1]
+    counts = np.array([level.patterns for level in run.levels[: result.level.index + 1]])
+    squares = (result.curves**2 * counts[None, :, None]).sum(axis=1) / counts.sum()
+    return rmse_scale(run) * np.sqrt(squares)
+
+
+def stage_rmse(run: TrainingRun, result: LevelResult, iteration: int | None = None) -> np.ndarray:
+    """(seeds,): ``stage_curve`` at ``iteration`` of the stage (its end if None); NaN if it was
+    not sampled there."""
+    iteration = run.config.iterations if iteration is None else iteration
+    found = np.flatnonzero(result.iterations == iteration)
+    if not len(found):
+        return np.full(len(run.seeds), np.nan)
+    return stage_curve(run, result)[:, found[0]]
 
 
 @dataclass(frozen=True)
@@ -65,14 +91,18 @@ class Spread:
 
 
 def summarise(run: TrainingRun) -> dict[str, object]:
-    """The run as JSON data: per level, the final RMSE over seeds, the fraction of seeds that
-    meet the paper's claim, the first iteration below it, retention and fidelity."""
+    """The run as JSON data: per level, the final RMSE over seeds, the seeds stuck at its end,
+    the fraction of seeds that meet the paper's claim, the first iteration below it, retention
+    and fidelity. A stage's RMSE is over the patterns it trains on (``stage_curve``)."""
     levels = []
-    for result in run.levels:
+    scale = rmse_scale(run)
+    stuck = find_stuck(run)
+    for result, stuck_here in zip(run.levels, stuck, strict=True):
         earlier = [r.name for r in run.levels[: result.level.index + 1]]
-        at_claim = result.rmse_at(CLAIM_ITERATION)
-        own = result.curves[:, -1]
-        below = own < CLAIM_RMSE
+        curve = stage_curve(run, result)
+        final = curve[:, -1]
+        at_claim = stage_rmse(run, result, CLAIM_ITERATION)
+        below = curve < CLAIM_RMSE
         first = np.where(below.any(axis=1), result.iterations[below.argmax(axis=1)], -1)
         levels.append(
             {
@@ -81,18 +111,20 @@ def summarise(run: TrainingRun) -> dict[str, object]:
                 "iterations": run.config.iterations,
                 "learning_rate": run.config.learning_rate,
                 "momentum": run.config.momentum,
-                "final_rmse": asdict(Spread.of(result.final_rmse)),
+                "patterns": result.patterns,
+                "final_rmse": asdict(Spread.of(final)),
                 "paper_rmse": paper_rmse(run, result.name),
+                "stuck": stuck_here.as_dict(),
                 "below_claim_at_claim_iteration": None
-                if at_claim is None
+                if np.isnan(at_claim).any()
                 else float((at_claim < CLAIM_RMSE).mean()),
-                "below_claim_at_end": float((result.final_rmse < CLAIM_RMSE).mean()),
+                "below_claim_at_end": float((final < CLAIM_RMSE).mean()),
                 "first_iteration_below_claim": {
                     "median": float(np.median(first[first >= 0])) if (first >= 0).any() else None,
                     "never": int((first < 0).sum()),
                 },
                 "retention": {
-                    name: asdict(Spread.of(result.retention[:, j]))
+                    name: asdict(Spread.of(scale * result.retention[:, j]))
                     for j, name in enumerate(earlier)
                 },
                 "fidelity": {
@@ -111,6 +143,7 @@ def summarise(run: TrainingRun) -> dict[str, object]:
         "seeds": list(run.seeds),
         "config": run.config.model_dump(),
         "claim": {"iteration": CLAIM_ITERATION, "rmse": CLAIM_RMSE},
+        "rmse": f"over the patterns each stage trains on, averaged over {run.config.rmse}",
         "levels": levels,
     }
 

@@ -35,6 +35,8 @@ from net import report
 from net.config import Presentation
 from net.curriculum import Progress
 from net.figures import write_figures
+from net.readings import Reading, describe
+from net.stuck import train_restarting
 from net.summary import summarise
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -193,14 +195,14 @@ def activate(
 
 
 @click.command()
-@seeds_option(30)
+@paths_argument
+@seeds_option(1000)
 @first_seed_option
 @click.option(
     "--out",
     type=click.Path(file_okay=False, path_type=Path),
-    default=Path("runs/replication"),
-    show_default=True,
-    help="Where to write figures, tables and checkpoints.",
+    help="Where to write figures, tables and checkpoints [default: runs/replication; with "
+    "--readings, runs/readings].",
 )
 @click.option(
     "--presentation",
@@ -209,29 +211,62 @@ def activate(
     show_default=True,
     help="Order of the patterns (the paper does not say).",
 )
+@click.option(
+    "--readings",
+    "grid_file",
+    is_flag=False,
+    flag_value="default",
+    default=None,
+    metavar="[FILE]",
+    help="Judge a grid of readings of the paper by its three claims instead: the default grid "
+    "(docs/network.md), or a YAML file mapping reading names to settings.",
+)
+@click.option(
+    "--restart-stuck",
+    "restarts",
+    type=click.IntRange(min=0),
+    default=0,
+    show_default=True,
+    help="Train a stuck seed again from new random streams, up to this many times; every "
+    "restart is counted in the report.",
+)
 @force_option
 @format_option("text", "json")
 @quiet_option
 def replicate(
+    paths: tuple[Path, ...],
     n_seeds: int,
     first_seed: int,
-    out: Path,
+    out: Path | None,
     presentation: str,
+    grid_file: str | None,
+    restarts: int,
     force: bool,
     output_format: str,
     quiet: bool,
 ) -> None:
-    """The paper's experiment: its lexicon and parameters, over many seeds (30 by default).
+    """The paper's experiment: its lexicon (or PATH) and parameters, over many seeds.
 
-    Prints Table I beside the paper's, the fraction of seeds meeting its claim (RMSE below
-    0.02 after 5,000 iterations of each stage), and retention and fidelity with and without
-    rehearsal. Writes Figs. 3, 5 and 6, the retention figures, replication.json and
-    replication.md, and checkpoints under published/ and rehearsal/.
+    Prints Table I beside the paper's (median, IQR, stuck seeds, mean ± sd), the stuck seeds
+    of each stage (word and unit that failed), the paper's claim (RMSE below 0.02 after 5,000
+    iterations of each stage), retention and fidelity, without and with rehearsal. Writes
+    Figs. 3, 5 and 6, the retention figures, replication.json and replication.md, and
+    checkpoints under no-rehearsal/ and rehearsal/.
+
+    With --readings, trains each reading of a grid instead and prints, per reading, the share
+    of seeds each of the paper's three claims holds for, beside Table I; writes readings.json
+    and readings.md.
     """
-    base = kb.load()
+    base = load_base(paths)
     seeds = range(first_seed, first_seed + n_seeds)
+    if grid_file is not None:
+        out = out or Path("runs/readings")
+        files.check_writable(out, directory=True)
+        _replicate_readings(base, grid_file, seeds, restarts, out, force, output_format, quiet)
+        return
+    out = out or Path("runs/replication")
     setups = {
-        "published": net.TrainingConfig(presentation=presentation),
+        "no-rehearsal": net.TrainingConfig(presentation=presentation),
         "rehearsal": net.TrainingConfig(presentation=presentation, rehearse=True),
     }
     settings = {
@@ -239,11 +274,12 @@ def replicate(
         "seeds": list(seeds),
         "configs": {setup: config.model_dump(mode="json") for setup, config in setups.items()},
         "checkpoint_version": net.checkpoint.VERSION,
+        "restart_budget": restarts,
     }
     summaries = None if force else _replication_made_with(out, settings)
     kept = summaries is not None
     if summaries is None:
-        summaries = _replicate(base, setups, seeds, settings, out, force, quiet)
+        summaries = _replicate(base, setups, seeds, restarts, settings, out, force, quiet)
     if output_format == "json":
         echo_json(summaries)
         return
@@ -261,6 +297,7 @@ def _replicate(
     base: KnowledgeBase,
     setups: dict[str, net.TrainingConfig],
     seeds: range,
+    restarts: int,
     settings: dict[str, Any],
     out: Path,
     force: bool,
@@ -278,15 +315,21 @@ def _replicate(
             total = len(base.levels) * config.iterations
             with _progress(total, len(seeds), quiet, setup) as progress:
                 started = time.perf_counter()
-                run = net.train(base, config, seeds, progress)
+                restarted = train_restarting(base, config, seeds, restarts, progress)
                 seconds = time.perf_counter() - started
-            summaries[setup] = {**summarise(run), "seconds": round(seconds, 3)}
+            run = restarted.run
+            summaries[setup] = {
+                **summarise(run),
+                "reading": describe(config),
+                "restarts": restarted.as_dict(),
+                "seconds": round(seconds, 3),
+            }
             with files.run_directory(staging / setup, kind="checkpoint") as checkpoint:
                 net.write_checkpoint(run, checkpoint)
                 files.write_json(checkpoint / "summary.json", summaries[setup])
-                if setup != "published":
+                if setup != "no-rehearsal":
                     write_figures(run, checkpoint)
-            if setup == "published":
+            if setup == "no-rehearsal":
                 write_figures(run, staging, PAPER_FIGURES)
         files.write_text(staging / "replication.md", _replication_text(base, summaries) + "\n")
         files.write_json(staging / "replication.json", summaries)
@@ -312,23 +355,76 @@ def _replication_made_with(out: Path, settings: dict[str, Any]) -> dict[str, Any
 
 
 def _replication_text(base: KnowledgeBase, summaries: dict[str, Any]) -> str:
-    n = len(summaries["published"]["seeds"])
-    return "\n\n".join(
-        [
-            f"# The paper's experiment on {base.lexicon.name}, {n} seeds",
-            report.run_text(summaries["published"], "as published, no rehearsal"),
-            report.run_text(summaries["rehearsal"], "with rehearsal"),
-            "## At the end of the curriculum, without and with rehearsal",
-            report.comparison_table(summaries),
-        ]
+    n = len(summaries["no-rehearsal"]["seeds"])
+    parts = [f"# The paper's experiment on {base.lexicon.name}, {n} seeds"]
+    for summary in summaries.values():
+        parts.append(report.run_text(summary, summary["reading"]))
+        parts.append(_restart_text(summary["restarts"]))
+    parts += ["## At the end of the curriculum, without and with rehearsal"]
+    parts += [report.comparison_table(summaries)]
+    return "\n\n".join(parts)
+
+
+def _restart_text(restarts: dict[str, Any]) -> str:
+    if not restarts["budget"]:
+        return "No restarts: every seed is its first attempt (--restart-stuck N restarts them)."
+    return (
+        f"Restarts (criterion: {restarts['criterion']}; budget {restarts['budget']} a seed): "
+        f"{restarts['restarts']} restarts of {restarts['restarted_seeds']} seeds; "
+        f"{restarts['still_stuck']} seeds still stuck after the budget."
     )
+
+
+def _replicate_readings(
+    base: KnowledgeBase,
+    grid_file: str,
+    seeds: range,
+    restarts: int,
+    out: Path,
+    force: bool,
+    output_format: str,
+    quiet: bool,
+) -> None:
+    from groundwork.app.readings import replicate_readings
+    from net.readings import grid, load_grid
+
+    readings = grid() if grid_file == "default" else load_grid(Path(grid_file))
+    bars: list[Any] = []
+
+    def started(reading: Reading, iterations: int) -> Progress | None:
+        for bar in bars:
+            bar.close()
+        bars.clear()
+        bars.append(_bar(iterations, len(seeds), quiet, reading.name))
+        return bars[0].update
+
+    try:
+        result = replicate_readings(base, readings, seeds, restarts=restarts, started=started)
+    finally:
+        for bar in bars:
+            bar.close()
+    data = result.as_dict()
+    text = report.readings_text(data)
+    with files.run_directory(out, force=force, kind="readings") as staging:
+        files.write_text(staging / "readings.md", text + "\n")
+        files.write_json(staging / "readings.json", data)
+    if output_format == "json":
+        echo_json(data)
+        return
+    click.echo(text)
+    click.echo(f"\n{result.seconds:.1f} s; wrote readings.md and readings.json to {out}")
 
 
 @contextmanager
 def _progress(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> Iterator[Progress]:
     """A progress bar on stderr (none when quiet or not a terminal), as a progress callback."""
+    with _bar(iterations, n_seeds, quiet, label) as bar:
+        yield bar.update
+
+
+def _bar(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> tqdm:
     desc = f"{label + ': ' if label else ''}{n_seeds} seed{'s' * (n_seeds > 1)}"
-    with tqdm(
+    return tqdm(
         total=iterations,
         unit="it",
         unit_scale=True,
@@ -336,5 +432,4 @@ def _progress(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> It
         file=sys.stderr,
         disable=True if quiet else None,
         leave=False,
-    ) as bar:
-        yield bar.update
+    )

@@ -140,15 +140,16 @@ def test_replicate_prints_table_i_beside_the_paper_and_writes_the_figures(runner
     result = runner.invoke(cli, ["replicate", "--seeds", "2", "--out", str(out), "-q"])
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
-    header = "| stage | iterations | learning rate | momentum | paper RMSE | ours: mean ± sd over 2 seeds |"  # noqa: E501
-    assert f"{header} ours: median |" in lines
+    header = "| stage | iterations | learning rate | momentum | paper RMSE | ours: median of 2 seeds |"  # noqa: E501
+    assert f"{header} IQR | stuck seeds [95% CI] | mean ± sd |" in lines
     assert any(line.startswith("| BG | 30000 | 0.2 | 0.9 | 0.005840 | 0.00") for line in lines)
     assert any(line.startswith("| HG2 | 30000 | 0.2 | 0.9 | 0.005042 | ") for line in lines)
-    assert any(line.startswith("## Retention (with rehearsal)") for line in lines)
+    assert any(line.startswith("## Retention (earlier words re-presented,") for line in lines)
+    assert not any("published" in line for line in lines)
     for name in ["fig3-BG.png", "fig5-HG1.png", "fig6-HG2.png", "retention.png", "replication.md"]:
         assert (out / name).is_file(), name
     data = json.loads((out / "replication.json").read_text())
-    assert data["published"]["config"]["rehearse"] is False
+    assert data["no-rehearsal"]["config"]["rehearse"] is False
     assert data["rehearsal"]["config"]["rehearse"] is True
     assert (out / "rehearsal" / "seed-1.safetensors").is_file()
     checkpoint = out / "rehearsal"
