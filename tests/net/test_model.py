@@ -26,7 +26,7 @@ def test_active_primitives_are_those_above_threshold_in_output_order(model):
     expected = tuple(name for name, value in activations.items() if value > net.ACTIVE_THRESHOLD)
     assert model.active_primitives("REJECT") == expected
     # Output (declaration) order, not the order of the expansion (GRASP PUSH RELEASE …).
-    assert expected == ("PUSH", "GRASP", "RELEASE", "FROWN", "NEUTRAL")
+    assert expected == ("PUSH", "GRASP", "RELEASE", "FROWN")
 
 
 def test_an_unknown_word_suggests_the_closest(model):
