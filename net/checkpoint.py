@@ -240,6 +240,11 @@ def _header_shapes(path: Path, data: bytes, tag: dict[str, str]) -> dict[str, tu
     return shapes
 
 
+def checkpoint_seeds(directory: Path) -> tuple[int, ...]:
+    """The seeds a checkpoint directory holds, in order (none if it holds no checkpoint)."""
+    return tuple(sorted(_seed_files(directory))) if directory.is_dir() else ()
+
+
 def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta, Path]:
     """The JSON half of a seed's checkpoint and its path, checked; see ``load_checkpoint``."""
     if not directory.is_dir():
