@@ -22,6 +22,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "train": ("kb.cli.network:train", "Train the grounding network on a lexicon."),
     "activate": ("kb.cli.network:activate", "A trained network's output for a word."),
     "replicate": ("kb.cli.network:replicate", "The paper's experiment, over many seeds."),
+    "analyze-net": (
+        "kb.cli.hidden:analyze_net",
+        "Hidden codes of a trained network: where each higher word sits.",
+    ),
     "run": ("kb.cli.robot:run", "Run a word's primitives on the simulated robot."),
     "evaluate": ("kb.cli.evaluate:evaluate", "Success rates of words on the robot over seeds."),
     "analyze": (

@@ -140,7 +140,9 @@ def test_replicate_prints_table_i_beside_the_paper_and_writes_the_figures(runner
     result = runner.invoke(cli, ["replicate", "--seeds", "2", "--out", str(out), "-q"])
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
-    header = "| stage | iterations | learning rate | momentum | paper RMSE | ours: median of 2 seeds |"  # noqa: E501
+    header = (
+        "| stage | iterations | learning rate | momentum | paper RMSE | ours: median of 2 seeds |"  # noqa: E501
+    )
     assert f"{header} IQR | stuck seeds [95% CI] | mean ± sd |" in lines
     assert any(line.startswith("| BG | 30000 | 0.2 | 0.9 | 0.005840 | 0.00") for line in lines)
     assert any(line.startswith("| HG2 | 30000 | 0.2 | 0.9 | 0.005042 | ") for line in lines)

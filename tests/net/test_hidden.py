@@ -1,0 +1,56 @@
+"""Hidden codes: every word's code after each stage, where each higher word sits against its
+description, a PCA plot, all from a checkpoint directory."""
+
+import numpy as np
+import pytest
+
+import net
+from groundwork.app.hidden import analyze_network
+from kb.cli import cli
+from net.hidden import placements, unrelated
+
+
+@pytest.fixture(scope="module")
+def checkpoint(paper, tmp_path_factory):
+    directory = tmp_path_factory.mktemp("hidden") / "run"
+    run = net.train(paper, net.TrainingConfig(iterations=6000), seeds=range(5))
+    net.save_checkpoint(run, directory)
+    return directory, run
+
+
+def test_unrelated_words_share_no_path_in_the_graph(paper):
+    assert unrelated(paper, "PICK") == (
+        "PUSH", "RELEASE", "SMILE", "FROWN", "NEUTRAL", "GIVE", "RECEIVE", "ACCEPT", "REJECT"
+    )  # fmt: skip
+
+
+def test_grounding_transfer_puts_each_new_word_near_its_description(paper, checkpoint):
+    _, run = checkpoint
+    found = placements(paper, run)
+    assert {(p.word, p.stage) for p in found} >= {("KEEP", "HG1"), ("KEEP", "HG2"), ("PICK", "HG2")}
+    for placement in found:
+        # Measured over 20 seeds: ratios 0.31-0.55, every seed below 1.
+        assert placement.ratio.high < 1.0, placement
+        assert placement.closer.fraction == 1.0
+
+
+def test_analyze_net_replays_the_checkpoint_and_writes_the_plot(paper, checkpoint, tmp_path):
+    directory, run = checkpoint
+    figure = tmp_path / "pca.png"
+    analysis = analyze_network(directory, paper, figure, figure_seed=3)
+    assert analysis.largest_difference == 0.0
+    assert np.array_equal(analysis.run.levels[-1].hidden, run.levels[-1].hidden)
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not list(tmp_path.glob(".*tmp*"))  # written atomically, nothing left behind
+    codes = analysis.codes()
+    assert list(codes) == ["BG", "HG1", "HG2"] and len(codes["HG1"]["KEEP"]) == 5
+
+
+def test_kb_analyze_net_prints_placements_and_refuses_to_overwrite(runner, checkpoint, tmp_path):
+    directory, _ = checkpoint
+    plot = tmp_path / "codes.png"
+    result = runner.invoke(cli, ["analyze-net", str(directory), "--plot", str(plot), "-q"])
+    assert result.exit_code == 0, result.output
+    assert "| KEEP | HG1 |" in result.output and plot.is_file()
+    again = runner.invoke(cli, ["analyze-net", str(directory), "--plot", str(plot), "-q"])
+    assert again.exit_code == 2 and "--force" in again.output
