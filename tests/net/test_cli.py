@@ -141,7 +141,7 @@ def test_replicate_prints_table_i_beside_the_paper_and_writes_the_figures(runner
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
     header = (
-        "| stage | iterations | learning rate | momentum | paper RMSE | ours: median of 2 seeds |"  # noqa: E501
+        "| stage | iterations | learning rate | momentum | paper RMSE | ours: median of 2 seeds |"
     )
     assert f"{header} IQR | stuck seeds [95% CI] | mean ± sd |" in lines
     assert any(line.startswith("| BG | 30000 | 0.2 | 0.9 | 0.005840 | 0.00") for line in lines)
