@@ -26,12 +26,12 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
-import yaml
+from pydantic import RootModel
 
-from groundwork.files import read_text
+from groundwork.yamlmodel import load_model
+from groundwork.yamlread import Kind, Problem, YamlError
 from kb.knowledge import KnowledgeBase
 from net.config import TrainingConfig, load_config
-from net.errors import ConfigError
 from net.results import TrainingRun
 from net.stuck import Proportion, find_stuck
 from net.summary import CLAIM_ITERATION, CLAIM_RMSE, paper_rmse, stage_rmse
@@ -121,37 +121,20 @@ def grid(settings: Mapping[str, Mapping[str, object]] | None = None) -> tuple[Re
     return tuple(readings)
 
 
+class _Grid(RootModel[dict[str, TrainingConfig]]):
+    """A grid file: reading names to the settings of each."""
+
+
 def load_grid(path: Path) -> tuple[Reading, ...]:
     """The readings in a YAML file: a mapping from each reading's name to its settings
-    (``rehearsal: {rehearse: true}``; ``{}`` for the defaults). Raises ``ConfigError`` with
-    the file and line of a bad entry."""
-    text = read_text(path)
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        at = f"{path}:{mark.line + 1}" if mark else str(path)
-        raise ConfigError(at, "not valid YAML", str(getattr(error, "problem", error))) from None
-    example = "for example 'rehearsal: {rehearse: true}'"
-    if not isinstance(node, yaml.MappingNode) or not node.value:
-        line = node.start_mark.line + 1 if node is not None else 1
-        raise ConfigError(f"{path}:{line}", "a grid maps reading names to settings", example)
-    readings = []
-    seen: set[str] = set()
-    for key, value in node.value:
-        at = f"{path}:{key.start_mark.line + 1}"
-        name = str(key.value)
-        if name in seen:
-            raise ConfigError(at, f"reading {name!r} is named twice", "give each a new name")
-        seen.add(name)
-        settings = yaml.safe_load(yaml.serialize(value)) or {}
-        if not isinstance(settings, dict):
-            raise ConfigError(at, f"reading {name!r}: settings are a mapping", example)
-        try:
-            readings.append(Reading(name, load_config(overrides=settings)))
-        except ConfigError as error:
-            raise ConfigError(at, f"reading {name!r}: {error.problem}", error.hint) from None
-    return tuple(readings)
+    (``rehearsal: {rehearse: true}``; ``{}`` for the defaults), read by the strict reader.
+    Raises ``YamlError`` listing every problem (a repeated name, an unknown or bad setting)
+    with its line and column."""
+    readings = load_model(path, _Grid).root
+    if not readings:
+        example = "for example 'rehearsal: {rehearse: true}'"
+        raise YamlError(path, [Problem(Kind.VALUE, 1, 1, "a grid names no reading", example)])
+    return tuple(Reading(name, config) for name, config in readings.items())
 
 
 def training_key(config: TrainingConfig) -> str:

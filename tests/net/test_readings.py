@@ -6,6 +6,7 @@ import pytest
 
 import kb
 import net
+from groundwork.yamlread import YamlError
 from net.readings import CLAIMS, DEFAULT_GRID, describe, grid, judge, load_grid
 from net.stuck import Proportion
 from net.transfer import level_patterns
@@ -112,9 +113,12 @@ def test_a_grid_file_names_readings_and_reports_bad_entries_by_line(tmp_path):
         ("plain", False, "max"),
         ("rehearsed", True, "steps"),
     ]
-    path.write_text("plain: {}\nodd: {combyne: mean}\n")
-    with pytest.raises(net.ConfigError, match=r"grid.yaml:2: reading 'odd': unknown key"):
+    path.write_text("plain: {}\nodd: {combyne: mean}\nodd: {hidden: 0}\n")
+    with pytest.raises(YamlError) as caught:
         load_grid(path)
+    text = str(caught.value)
+    assert "grid.yaml:2:7: unknown key 'combyne'" in text  # and every other problem too:
+    assert "grid.yaml:3:1: 'odd' is given twice" in text
     path.write_text("- rehearse\n")
-    with pytest.raises(net.ConfigError, match=r"grid.yaml:1: a grid maps reading names"):
+    with pytest.raises(YamlError, match=r"grid.yaml:1:1: "):
         load_grid(path)
