@@ -241,8 +241,12 @@ def _header_shapes(path: Path, data: bytes, tag: dict[str, str]) -> dict[str, tu
 
 
 def checkpoint_seeds(directory: Path) -> tuple[int, ...]:
-    """The seeds a checkpoint directory holds, in order (none if it holds no checkpoint)."""
-    return tuple(sorted(_seed_files(directory))) if directory.is_dir() else ()
+    """The seeds a complete checkpoint directory holds, in order (none if it holds no
+    checkpoint; an incomplete one is refused, as by ``read_meta``)."""
+    if not directory.is_dir() or not _seed_files(directory.iterdir()):
+        return ()
+    manifest = files.check_complete(directory, kind=KIND)
+    return tuple(sorted(_seed_files(directory / name for name in manifest.files)))
 
 
 def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta, Path]:

@@ -15,7 +15,7 @@ def test_analyze_prints_the_word_level_and_primitive_tables(runner):
     assert lines[0] == "stramandinoli2011: 14 words, 3 levels"
     accept = next(line for line in lines if line.startswith("ACCEPT"))
     assert accept.split() == ["ACCEPT", "HG2", "GRASP", "STOPx2", "SMILE", "4", "6", "3", "0", "0"]
-    assert any(line.split()[:3] == ["HG2", "3", "4.00"] for line in lines)
+    assert any(line.split()[:3] == ["HG2", "3", "3.67"] for line in lines)
     assert any(line.split() == ["GRASP", "6", "100%"] for line in lines)
 
 

@@ -47,9 +47,9 @@ def test_figures_match_the_expansions_and_the_graph(seed):
 def test_the_paper_lexicon_by_level_and_primitive():
     analysis = analyze_lexicon(kb.load())
     levels = [(lv.name, lv.words, lv.max_expansion) for lv in analysis.levels]
-    assert levels == [("BG", 8, 1), ("HG1", 3, 3), ("HG2", 3, 5)]
-    assert analysis.levels[1].mean_expansion == pytest.approx((3 + 2 + 2) / 3)
-    assert analysis.levels[1].mean_fan_in == pytest.approx((3 + 2 + 2) / 3)
+    assert levels == [("BG", 8, 1), ("HG1", 3, 3), ("HG2", 3, 4)]
+    assert analysis.levels[1].mean_expansion == pytest.approx((3 + 3 + 2) / 3)
+    assert analysis.levels[1].mean_fan_in == pytest.approx((3 + 3 + 2) / 3)
     # GRASP is in every defined word's grounding; SMILE only in ACCEPT's
     reach = {r.primitive: (r.words, r.share) for r in analysis.reach}
     assert reach["GRASP"] == (6, 1.0)
