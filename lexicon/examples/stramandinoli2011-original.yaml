@@ -1,4 +1,4 @@
-# yaml-language-server: $schema=../schemas/lexicon.schema.json
+# yaml-language-server: $schema=../../schemas/lexicon.schema.json
 # The first version of this project's reading of the paper's lexicon, kept so that the figures
 # measured on it (docs/network.md: stuck seeds at HG2) can be reproduced:
 #   kb replicate lexicon/examples/stramandinoli2011-original.yaml
