@@ -62,6 +62,11 @@ class Embodiment(ABC):
     """(x, y) from which the object's distance is measured (further: push; nearer: pull)."""
     max_speed: ClassVar[float] = 1.0
     """rad/s: the peak joint speed of arm moves."""
+    camera_joint: ClassVar[str]
+    """The movable joint whose child link carries the robot's camera (PERCEIVE looks with it)."""
+    camera_mount: ClassVar[tuple[tuple[float, float, float], tuple[float, float, float, float]]]
+    """The camera in that link's frame: position and quaternion of a frame whose z is the
+    optical axis, x the image's right and y its down."""
 
     def __init__(self, world: World) -> None:
         self.world = world
@@ -212,6 +217,15 @@ class Embodiment(ABC):
     def tool_pose(self) -> Pose:
         """Where the tool frame is now (measured)."""
         return self.kinematics.tool_pose(self.joint_positions())
+
+    def camera_pose(self) -> Pose:
+        """Where the robot's camera is now and how it is turned (world frame)."""
+        link = int(self.movable[self.index[self.camera_joint]])
+        state = self.client.getLinkState(self.body, link, computeForwardKinematics=True)
+        position, orientation = self.client.multiplyTransforms(
+            state[4], state[5], *self.camera_mount
+        )
+        return np.array(position), np.array(orientation)
 
     def touching(self) -> bool:
         """Whether any hand link is in contact with the object."""

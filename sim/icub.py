@@ -63,6 +63,9 @@ class ICub(Embodiment):
     name = "icub"
     origin = (0.0, 0.0)
     max_speed = 1.2
+    # The eyes, in the head: in front at eye height, looking down at the work area.
+    camera_joint = "neck_yaw"
+    camera_mount = ((0.0, 0.1277, 0.1117), (-0.21428, -0.55376, 0.79574, -0.11929))
 
     def __init__(self, world: World, self_collision: bool = False) -> None:
         self.self_collision = self_collision

@@ -51,6 +51,9 @@ class Panda(Embodiment):
     name = "panda"
     origin = BASE
     max_speed = 1.0
+    # A wrist camera beside the gripper, looking along the fingers.
+    camera_joint = "panda_joint7"
+    camera_mount = ((0.03536, -0.03536, 0.137), (0.0, 0.0, -0.38268, 0.92388))
 
     def __init__(self, world: World, self_collision: bool = False) -> None:
         self.self_collision = self_collision
