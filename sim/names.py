@@ -17,5 +17,7 @@ MOTOR_PROGRAM_NAMES: tuple[str, ...] = (
     "move_arm_toward",
     "open_hand",
     "close_hand",
+    "perceive",
 )
-"""Motor programs every embodiment provides (iCub's action primitives, the paper's Section IV.B)."""
+"""Motor programs every embodiment provides (iCub's action primitives, the paper's Section IV.B,
+and PERCEIVE, which measures the object for the decision of Section III.A)."""

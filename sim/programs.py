@@ -1,4 +1,4 @@
-"""The twelve motor programs, each a small program of arm, hand and face commands with an
+"""The motor programs, each a small program of arm, hand and face commands with an
 explicit physical outcome, registered by name.
 
 A program is a generator: it yields motions, the action queue runs each on the physics and
@@ -19,6 +19,7 @@ from sim.manipulation import grasp, pull, push, raise_hand, release
 from sim.motion import STILL_SPEED, Hold, Instant
 from sim.names import MOTOR_PROGRAM_NAMES
 from sim.outcome import Outcome, Program, perform
+from sim.perception import perceive
 
 HOLD_TIME = 1.0
 """s STOP keeps the posture."""
@@ -158,6 +159,7 @@ MOTOR_PROGRAMS: dict[str, Callable[[Embodiment], Program]] = {
     "move_arm_toward": move_arm_toward,
     "open_hand": open_hand,
     "close_hand": close_hand,
+    "perceive": perceive,
 }
 """Motor program name -> program; the names are :data:`sim.names.MOTOR_PROGRAM_NAMES`."""
 
