@@ -1,0 +1,391 @@
+"""The paper's decision (Section III.A), end to end: the robot perceives an object, the
+perceptual pathway judges how much it is liked, and the robot runs ACCEPT or REJECT.
+
+Every function returns data and prints nothing; ``kb decide`` and ``kb train --objects``
+render what these return.
+
+>>> result = decide(object_name="RED_BALL", robot="panda", seed=0)  # doctest: +SKIP
+>>> result.decision, result.episode.achieved  # doctest: +SKIP
+('ACCEPT', True)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from groundwork.errors import UsageError
+from kb.objects import Catalogue, CatalogueObject, load_catalogue
+from net.perception import PathwayConfig, decision_accuracy, encode, likeness_rmse, train_pathway
+
+if TYPE_CHECKING:
+    from kb.knowledge import KnowledgeBase
+    from net.perception import Pathway
+    from net.perception_checkpoint import CatalogueRef
+    from sim import Episode, Scene
+    from sim.perception import Features
+
+DEFAULT_THRESHOLD = 0.5
+"""An object whose predicted likeness is at least this is accepted."""
+
+
+# -- training the pathway ---------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class PerceptionRun:
+    """Perceptual pathways trained on a catalogue's training objects, one per seed, with their
+    held-out figures (judging the held-out objects from the catalogue's own properties)."""
+
+    catalogue: Catalogue
+    pathway: Pathway
+    held_out_accuracy: np.ndarray
+    """(seeds,) fraction of held-out objects decided as their label decides them."""
+    held_out_rmse: np.ndarray
+    """(seeds,) RMSE of the predicted likeness against the held-out labels."""
+    threshold: float = DEFAULT_THRESHOLD
+
+    def save(self, directory: Path) -> list[Path]:
+        """Write the pathway into ``directory`` (its own two files; see
+        :mod:`net.perception_checkpoint`)."""
+        from net.perception_checkpoint import save_pathway
+
+        return save_pathway(
+            self.pathway, catalogue_ref(self.catalogue), directory,
+            self.held_out_accuracy, self.held_out_rmse,
+        )  # fmt: skip
+
+    def as_json(self) -> dict[str, object]:
+        return {
+            "catalogue": self.catalogue.name,
+            "content_hash": self.catalogue.content_hash,
+            "training_objects": len(self.catalogue.training),
+            "held_out_objects": len(self.catalogue.testing),
+            "seeds": list(self.pathway.seeds),
+            "held_out_accuracy": _mean_sd(self.held_out_accuracy),
+            "held_out_rmse": _mean_sd(self.held_out_rmse),
+        }
+
+
+def catalogue_ref(catalogue: Catalogue) -> CatalogueRef:
+    from net.perception_checkpoint import CatalogueRef
+
+    return CatalogueRef(
+        name=catalogue.name, content_hash=catalogue.content_hash, path=catalogue.path
+    )
+
+
+def object_inputs(objects: Sequence[CatalogueObject]) -> np.ndarray:
+    """The pathway's input vectors of catalogue objects (their own, true, properties)."""
+    return np.array([encode(o.mass, o.size, o.colour, o.shape) for o in objects])
+
+
+def labels(objects: Sequence[CatalogueObject], catalogue: Catalogue) -> np.ndarray:
+    """The likeness labels of ``objects``; a catalogue object without one is an error."""
+    missing = [o.name for o in objects if o.likeness is None]
+    if missing:
+        raise UsageError(
+            f"{catalogue.path}: {len(missing)} object(s) to train on or judge against have no "
+            f"likeness label ({', '.join(missing[:5])}{', ...' if len(missing) > 5 else ''}); "
+            "label every object (likeness: 0..1) or hold it out"
+        )
+    return np.array([o.likeness for o in objects], dtype=np.float64)
+
+
+def train_perception(
+    catalogue: Catalogue,
+    seeds: Sequence[int] = (0,),
+    config: PathwayConfig | None = None,
+    threshold: float = DEFAULT_THRESHOLD,
+) -> PerceptionRun:
+    """Train the perceptual pathway on the catalogue's training objects, one network per seed,
+    and judge its held-out objects."""
+    training, testing = catalogue.training, catalogue.testing
+    if not training:
+        raise UsageError(f"{catalogue.path}: every object is held out; none is left to train on")
+    pathway = train_pathway(
+        object_inputs(training), labels(training, catalogue), list(seeds), config
+    )
+    if testing:
+        truth = labels(testing, catalogue)
+        predicted = pathway.likeness(object_inputs(testing))
+        accuracy = decision_accuracy(predicted, truth, threshold)
+        rmse = likeness_rmse(predicted, truth)
+    else:
+        accuracy = rmse = np.full(len(pathway.seeds), np.nan)
+    return PerceptionRun(catalogue, pathway, accuracy, rmse, threshold)
+
+
+# -- perceiving ---------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Perception:
+    """One PERCEIVE episode: the features measured, or why they could not be."""
+
+    episode: Episode
+    features: Features | None
+    failure: str | None
+
+
+def perceive(
+    scene: Scene,
+    robot: str = "icub",
+    seed: int | None = 0,
+    frames: Path | None = None,
+    video: Path | None = None,
+) -> Perception:
+    """Let ``robot`` perceive the object of ``scene`` (PERCEIVE, one episode)."""
+    import sim
+    from sim.perception import Features
+
+    episode = sim.simulate(["perceive"], robot=robot, seed=seed, scene=scene,
+                           frames=frames, video=video)  # fmt: skip
+    action = episode.actions[0]
+    if not action.achieved:
+        return Perception(episode, None, action.reason)
+    return Perception(episode, Features.from_measured(action.measured), None)
+
+
+def scene_of(obj: CatalogueObject) -> Scene:
+    """A scene with the catalogue object ``obj`` on the table (default table and region)."""
+    import sim
+
+    return sim.Scene(object=sim.SceneObject(**_properties(obj)))
+
+
+def _properties(obj: CatalogueObject) -> dict[str, object]:
+    """A catalogue object's properties as a scene's object gives them."""
+    return {
+        "shape": obj.shape,
+        "size": obj.size,
+        "mass": obj.mass,
+        "colour": (*obj.colour, 1.0),
+        "friction": obj.friction,
+    }
+
+
+SCENE_REFERENCE_KEYS = ("from", "name", "region", "position")
+"""What a scene's ``object:`` may give when it names a catalogue object."""
+
+
+def load_decision_scene(path: Path) -> tuple[CatalogueObject | None, Scene]:
+    """The scene in ``path``, and the catalogue object it names, if it names one::
+
+        object: {from: objects.yaml, name: RED_BALL}   # + region: or position: if wanted
+
+    ``from`` is relative to the scene file's directory. Without ``from``, the file is an
+    ordinary scene (``sim.load_scene``) and the object's properties are its own.
+    """
+    import yaml
+    from pydantic import ValidationError
+
+    import sim
+    from groundwork.files import read_text
+
+    text = read_text(path)
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError:
+        root = None  # sim.load_scene reports it with its line
+    node = _object_node(root)
+    if node is None:
+        return None, sim.load_scene(path)
+    line = node.start_mark.line + 1
+    data = yaml.safe_load(text)
+    reference = dict(data["object"])
+    unknown = sorted(set(reference) - set(SCENE_REFERENCE_KEYS))
+    if unknown or "name" not in reference:
+        problem = (
+            f"a catalogue object's properties come from the catalogue, not the scene "
+            f"({', '.join(unknown)})"
+            if unknown
+            else "object: names a catalogue (from:) but no object (name:)"
+        )
+        raise sim.SceneError(problem + f"; object: takes {', '.join(SCENE_REFERENCE_KEYS)}",
+                             str(path), line)  # fmt: skip
+    catalogue = load_catalogue(path.parent / str(reference.pop("from")))
+    obj = catalogue[str(reference.pop("name"))]
+    data["object"] = {**_properties(obj), **reference}
+    try:
+        return obj, sim.Scene.model_validate(data)
+    except ValidationError as error:
+        first = error.errors()[0]
+        where = ".".join(str(part) for part in first["loc"]) or "scene"
+        raise sim.SceneError(f"{where}: {first['msg']}", str(path), line) from None
+
+
+def _object_node(root: object) -> object:
+    """The ``object:`` mapping of a scene if it names a catalogue (``from:``), else None."""
+    import yaml
+
+    if not isinstance(root, yaml.MappingNode):
+        return None
+    for key, value in root.value:
+        names = isinstance(value, yaml.MappingNode) and any(
+            k.value == "from" for k, _ in value.value
+        )
+        if key.value == "object" and names:
+            return value
+    return None
+
+
+# -- deciding -----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Decision:
+    """What ``decide`` did: what the robot perceived, what the object is, how much it is liked,
+    the word chosen and its episode. Without features (perception failed) there is no
+    likeness, no decision and no episode of a word."""
+
+    object: str | None
+    true: Features
+    perception: Perception
+    likeness: float | None
+    threshold: float
+    decision: str | None
+    """ACCEPT or REJECT (or the lexicon's own decision words)."""
+    plan: tuple[str, ...]
+    episode: Episode | None
+    trained: PerceptionRun | None
+    """The pathway trained for this decision (None when it came from a checkpoint)."""
+    network_seed: int
+
+    @property
+    def achieved(self) -> bool:
+        """A decision was made and every outcome of the chosen word was achieved."""
+        return self.episode is not None and self.episode.achieved
+
+
+def decide(
+    paths: Sequence[Path] = (),
+    *,
+    object_name: str | None = None,
+    objects: Path | None = None,
+    scene_path: Path | None = None,
+    checkpoint: Path | None = None,
+    network_seed: int | None = None,
+    threshold: float = DEFAULT_THRESHOLD,
+    decisions: tuple[str, str] | None = None,
+    robot: str = "icub",
+    seed: int | None = 0,
+    frames: Path | None = None,
+    video: Path | None = None,
+) -> Decision:
+    """Perceive the object (catalogue ``object_name``, or the object of ``scene_path``), judge
+    it with the perceptual pathway (from ``checkpoint``, or trained now on the catalogue), and
+    run ACCEPT or REJECT (``decisions`` or the catalogue's ``decisions:``) on ``robot``.
+
+    The chosen word is expanded symbolically, or, with ``checkpoint``, by the trained word
+    network. ``frames`` and ``video`` record both episodes: PERCEIVE's under a ``perceive``
+    name beside the word's.
+    """
+    import kb
+
+    catalogue = load_catalogue(objects)
+    if (object_name is None) == (scene_path is None):
+        raise UsageError("name one object: a catalogue object, or a scene file with an object")
+    if object_name is not None:
+        obj = catalogue[object_name]
+        scene = scene_of(obj)
+    else:
+        assert scene_path is not None
+        obj, scene = load_decision_scene(scene_path)
+    if scene.object is None:
+        raise UsageError(f"{scene_path}: the scene has no object to decide about")
+    accept, reject = decisions or catalogue.decisions
+    base = kb.load(list(paths) or None)
+    for word in (accept, reject):
+        if word not in base:
+            raise UsageError(
+                f"the lexicon has no decision word {word}; give a lexicon that defines "
+                f"{accept} and {reject}, or name its own decision words"
+            )
+    trained, pathway, used_seed = _pathway(catalogue, checkpoint, network_seed, threshold)
+    perception = perceive(scene, robot, seed, *_recordings(frames, video, "perceive"))
+    true = _true_features(scene)
+    name = obj.name if obj is not None else None
+    if perception.features is None:
+        return Decision(name, true, perception, None, threshold, None, (), None, trained,
+                        used_seed)  # fmt: skip
+    f = perception.features
+    likeness = float(pathway.likeness([encode(f.mass, f.size, f.colour, f.shape)])[0, 0])
+    word = accept if likeness >= threshold else reject
+    plan, episode = _run_word(
+        base, word, robot, seed, scene, checkpoint, network_seed,
+        *_recordings(frames, video, word),
+    )  # fmt: skip
+    return Decision(name, true, perception, likeness, threshold, word, plan, episode, trained,
+                    used_seed)  # fmt: skip
+
+
+def _run_word(
+    base: KnowledgeBase,
+    word: str,
+    robot: str,
+    seed: int | None,
+    scene: Scene,
+    checkpoint: Path | None,
+    network_seed: int | None,
+    frames: Path | None,
+    video: Path | None,
+) -> tuple[tuple[str, ...], Episode]:
+    """The primitive words of ``word`` (its expansion, or what the word network of
+    ``checkpoint`` activates) and their episode on the robot."""
+    import sim
+
+    if checkpoint is None:
+        words = base.expand(word).sequence
+    else:
+        import net
+
+        words = net.load_checkpoint(checkpoint, base, network_seed).active_primitives(word)
+    plan = []
+    for primitive in words:
+        motor = base[primitive].motor
+        if motor is None:
+            raise UsageError(f"primitive {primitive} names no motor program")
+        plan.append(motor)
+    episode = sim.simulate(plan, robot=robot, seed=seed, scene=scene, frames=frames, video=video)
+    return words, episode
+
+
+def _pathway(
+    catalogue: Catalogue, checkpoint: Path | None, network_seed: int | None, threshold: float
+) -> tuple[PerceptionRun | None, Pathway, int]:
+    if checkpoint is None:
+        run = train_perception(catalogue, [network_seed or 0], threshold=threshold)
+        return run, run.pathway, run.pathway.seeds[0]
+    from net.perception_checkpoint import load_pathway
+
+    pathway, _ = load_pathway(checkpoint, catalogue.content_hash, network_seed)
+    return None, pathway, pathway.seeds[0]
+
+
+def _recordings(
+    frames: Path | None, video: Path | None, name: str
+) -> tuple[Path | None, Path | None]:
+    """Where one episode's frames and video go: ``frames/NAME/``, and ``video`` for the word
+    (``STEM-perceive.SUFFIX`` for PERCEIVE)."""
+    shown = name.lower()
+    where = frames / shown if frames is not None else None
+    if video is None or shown != "perceive":
+        return where, video
+    return where, video.with_name(f"{video.stem}-perceive{video.suffix}")
+
+
+def _true_features(scene: Scene) -> Features:
+    from sim.perception import Features
+
+    spec = scene.object
+    assert spec is not None
+    return Features(spec.mass, spec.size, tuple(spec.colour[:3]), spec.shape)  # type: ignore[arg-type]
+
+
+def _mean_sd(values: np.ndarray) -> dict[str, float]:
+    return {"mean": float(np.mean(values)), "sd": float(np.std(values))}

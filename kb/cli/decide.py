@@ -1,0 +1,193 @@
+"""``kb decide``: the robot perceives an object, judges it and runs ACCEPT or REJECT."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import click
+
+from kb.cli.common import echo_json, format_option, paths_argument, quiet_option
+
+if TYPE_CHECKING:
+    from groundwork.app.decide import Decision
+
+
+@click.command()
+@paths_argument
+@click.option("--object", "object_name", metavar="NAME", help="A catalogue object to show.")
+@click.option(
+    "--objects",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="The object catalogue (default: the shipped lexicon/objects.yaml).",
+)
+@click.option(
+    "--scene",
+    "scene_path",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="A scene file whose object is given inline or names a catalogue object.",
+)
+@click.option(
+    "--checkpoint",
+    type=click.Path(path_type=Path, file_okay=False),
+    help="A run of kb train --objects: its perceptual pathway judges, its word network "
+    "expands the chosen word.",
+)
+@click.option("--network-seed", type=int, help="Which seed of the networks (default: the first).")
+@click.option(
+    "--threshold",
+    type=click.FloatRange(0.0, 1.0),
+    default=0.5,
+    show_default=True,
+    help="ACCEPT when the predicted likeness is at least this.",
+)
+@click.option("--accept", "accept_word", metavar="WORD", help="The word run to accept.")
+@click.option("--reject", "reject_word", metavar="WORD", help="The word run to reject.")
+@click.option(
+    "--robot",
+    type=click.Choice(["icub", "panda"]),
+    default="icub",
+    show_default=True,
+    help="The embodiment.",
+)
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the object's place.")
+@format_option("text", "json")
+@click.option(
+    "--frames",
+    type=click.Path(path_type=Path, file_okay=False),
+    help="Save what the camera sees as PNG frames: DIR/perceive/ and DIR/<word>/.",
+)
+@click.option(
+    "--video",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Save the chosen word's episode as a video (.mp4 or .gif); PERCEIVE's goes "
+    "beside it as STEM-perceive.SUFFIX.",
+)
+@quiet_option
+def decide(
+    paths: tuple[Path, ...],
+    object_name: str | None,
+    objects: Path | None,
+    scene_path: Path | None,
+    checkpoint: Path | None,
+    network_seed: int | None,
+    threshold: float,
+    accept_word: str | None,
+    reject_word: str | None,
+    robot: str,
+    seed: int,
+    output_format: str,
+    frames: Path | None,
+    video: Path | None,
+    quiet: bool,
+) -> None:
+    """Show the robot an object: it perceives it, judges it, and runs ACCEPT or REJECT.
+
+    The robot measures the object itself (PERCEIVE: colour, size and shape with its camera,
+    mass by lifting it); the perceptual pathway predicts how much it is liked; at or above
+    --threshold the robot runs ACCEPT, else REJECT (or the words of --accept/--reject, or of
+    the catalogue's decisions:). Without --checkpoint the pathway is first trained on the
+    catalogue (seeded, a second or so). Exit 0 when the decision was made and every outcome
+    of the chosen word was achieved, 1 when perception or an outcome failed.
+    """
+    from groundwork.app.decide import decide as run_decision
+
+    if (object_name is None) == (scene_path is None):
+        raise click.UsageError("give --object NAME or --scene FILE (one of them)")
+    if video is not None and video.suffix.lower() not in (".mp4", ".gif"):
+        raise click.BadParameter("the video must be a .mp4 or .gif file", param_hint="--video")
+    if (accept_word is None) != (reject_word is None):
+        raise click.UsageError("--accept and --reject go together")
+    if checkpoint is None and not quiet:
+        click.echo("kb: no --checkpoint: training the perceptual pathway on the catalogue",
+                   err=True)  # fmt: skip
+    result = run_decision(
+        paths,
+        object_name=object_name,
+        objects=objects,
+        scene_path=scene_path,
+        checkpoint=checkpoint,
+        network_seed=network_seed,
+        threshold=threshold,
+        decisions=(accept_word, reject_word) if accept_word and reject_word else None,
+        robot=robot,
+        seed=seed,
+        frames=frames,
+        video=video,
+    )
+    if result.trained is not None and not quiet:
+        run = result.trained
+        accuracy = run.held_out_accuracy[0]
+        click.echo(
+            f"kb: trained on {len(run.catalogue.training)} objects of {run.catalogue.name}"
+            f" (seed {result.network_seed}): held-out accuracy {accuracy:.0%}"
+            f" on {len(run.catalogue.testing)} objects",
+            err=True,
+        )
+    if output_format == "json":
+        echo_json(as_json(result))
+    else:
+        _print(result)
+    raise click.exceptions.Exit(0 if result.achieved else 1)
+
+
+def as_json(result: Decision) -> dict[str, object]:
+    """The decision as JSON: ``perceived``, ``true``, ``likeness``, ``decision``, ``episode``."""
+    features = result.perception.features
+    return {
+        "object": result.object,
+        "perceived": features.as_json() if features else None,
+        "true": result.true.as_json(),
+        "likeness": None if result.likeness is None else round(result.likeness, 6),
+        "threshold": result.threshold,
+        "decision": result.decision,
+        "episode": _episode_json(result) if result.episode else None,
+        "perception": {
+            "achieved": features is not None,
+            "reason": result.perception.failure or result.perception.episode.actions[0].reason,
+            "episode": result.perception.episode.as_json(),
+        },
+        "network_seed": result.network_seed,
+        "pathway": result.trained.as_json() if result.trained else "checkpoint",
+    }
+
+
+def _episode_json(result: Decision) -> dict[str, object]:
+    """What ``kb run WORD --format json`` prints for the chosen word's episode."""
+    assert result.episode is not None
+    actions = [
+        {"word": word, **action.as_json()}
+        for action, word in zip(result.episode.actions, result.plan, strict=True)
+    ]
+    return {
+        "word": result.decision,
+        "plan": list(result.plan),
+        **result.episode.as_json(),
+        "actions": actions,
+    }
+
+
+def _print(result: Decision) -> None:
+    perception = result.perception
+    robot = perception.episode.robot
+    name = f" {result.object}" if result.object else ""
+    click.echo(f"the robot ({robot}, seed {perception.episode.seed}) perceives the object{name}")
+    if perception.features is None:
+        click.echo(f"  perception failed: {perception.failure}")
+        click.echo("no decision: the robot could not measure the object")
+        return
+    click.echo(f"  perceived: {perception.features.describe()}")
+    click.echo(f"  true:      {result.true.describe()}")
+    assert result.likeness is not None and result.episode is not None
+    side = ">=" if result.likeness >= result.threshold else "<"
+    click.echo(
+        f"likeness {result.likeness:.2f} {side} threshold {result.threshold:.2f}: {result.decision}"
+    )
+    click.echo(f"{result.decision}: {' '.join(result.plan)}")
+    width = max((len(word) for word in result.plan), default=0)
+    for action, word in zip(result.episode.actions, result.plan, strict=True):
+        mark = "ok  " if action.achieved else ("skip" if not action.ran else "FAIL")
+        span = f"{action.start:6.2f}-{action.end:6.2f} s"
+        click.echo(f"  {span}  {word:<{width}}  {mark}  {action.reason}")
+    achieved = sum(action.achieved for action in result.episode.actions)
+    click.echo(f"{achieved}/{len(result.episode.actions)} outcomes achieved")
