@@ -28,6 +28,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     ),
     "run": ("kb.cli.robot:run", "Run a word's primitives on the simulated robot."),
     "evaluate": ("kb.cli.evaluate:evaluate", "Success rates of words on the robot over seeds."),
+    "decide": ("kb.cli.decide:decide", "Perceive an object, judge it, run ACCEPT or REJECT."),
     "analyze": (
         "kb.cli.analysis:analyze",
         "Grounding depth of a lexicon, or a dictionary's kernel.",

@@ -45,6 +45,12 @@ def _load(paths: tuple[Path, ...], no_motors: bool) -> KnowledgeBase:
 )
 @click.option("--codes", "list_codes", is_flag=True, help="List every diagnostic code and exit.")
 @click.option("--timings", is_flag=True, help="Print the time of each phase on stderr.")
+@click.option(
+    "--objects",
+    type=click.Path(path_type=Path, dir_okay=False),
+    multiple=True,
+    help="Validate this object catalogue (repeatable); alone, only the catalogues.",
+)
 def validate(
     paths: tuple[Path, ...],
     output_format: str,
@@ -53,17 +59,29 @@ def validate(
     dictionary: bool,
     list_codes: bool,
     timings: bool,
+    objects: tuple[Path, ...],
 ) -> None:
     """Find every problem in a lexicon (files or directories of *.yaml; - for standard input).
 
     Prints each as path:line:col: CODE message, with a hint, then a summary line; or the
     report as JSON, SARIF 2.1.0 or GitHub annotations. Exit 0 when clean, 1 when problems were
-    found, 2 for a usage error.
+    found, 2 for a usage error. With --objects, object catalogues are validated too (codes
+    E2xx, W2xx; text or JSON).
     """
     if list_codes:
-        for code, meaning in CODES.items():
+        from kb.objects import CODES as OBJECT_CODES
+
+        for code, meaning in {**CODES, **OBJECT_CODES}.items():
             click.echo(f"{code}  {meaning}")
         return
+    if objects:
+        from kb.cli.objects import validate_catalogues
+
+        failed = validate_catalogues(objects, output_format, strict)
+        if not paths:
+            raise click.exceptions.Exit(1 if failed else 0)
+    else:
+        failed = False
     reading = read(
         paths or None,
         motors=None if no_motors else MOTOR_PROGRAM_NAMES,
@@ -86,7 +104,7 @@ def validate(
         for diagnostic in report.diagnostics:
             click.echo(diagnostic.format())
         click.echo(report.summary())
-    failed = not report.ok or (strict and report.warnings)
+    failed = failed or not report.ok or (strict and bool(report.warnings))
     raise click.exceptions.Exit(1 if failed else 0)
 
 

@@ -7,11 +7,14 @@ from pathlib import Path
 import click
 
 from kb.cli.common import echo_json
+from kb.formats import github_annotation
 from kb.objects import validate_catalogue
 
 
 def validate_catalogues(paths: tuple[Path, ...], output_format: str, strict: bool) -> bool:
     """Print every problem of each catalogue; whether any was found (warnings if ``strict``)."""
+    if output_format == "sarif":
+        raise click.UsageError("--objects reports as text, json or github, not sarif")
     failed = False
     reports = [validate_catalogue(path) for path in paths]
     for report in reports:
@@ -33,6 +36,7 @@ def validate_catalogues(paths: tuple[Path, ...], output_format: str, strict: boo
     else:
         for report in reports:
             for diagnostic in report.diagnostics:
-                click.echo(diagnostic.format())
-            click.echo(report.summary())
+                shown = github_annotation(diagnostic) if output_format == "github" else None
+                click.echo(shown or diagnostic.format())
+            click.echo(report.summary(), err=output_format == "github")
     return failed
