@@ -25,19 +25,21 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from groundwork import yamlread
+from groundwork.errors import InputError
 from groundwork.suggest import closest
+from groundwork.yamlmodel import node_at, to_python
+from groundwork.yamlread import Kind, Mapping, Node, Problem, Scalar, Seq
 from kb.diagnostics import Diagnostic, Note
 from kb.errors import KbError
-from kb.model import NAME_RE, Position
+from kb.model import NAME_PATTERN, NAME_RE, Position
 
 DEFAULT_CATALOGUE = Path(__file__).resolve().parent.parent / "lexicon" / "objects.yaml"
 """The shipped catalogue (``lexicon/objects.yaml``)."""
@@ -59,33 +61,68 @@ CODES: dict[str, str] = {
 """Every catalogue diagnostic code and what it means."""
 
 TOP_KEYS = ("name", "description", "decisions", "held_out", "objects")
-OBJECT_KEYS = ("shape", "size", "mass", "colour", "friction", "likeness")
-DECISION_KEYS = ("accept", "reject")
 SHAPES = ("cube", "sphere", "cylinder")
-RANGES: dict[str, tuple[float, float, bool]] = {
-    "size": (0.01, 0.12, False),
-    "mass": (0.0, 2.0, False),
-    "friction": (0.0, 2.0, True),
-    "likeness": (0.0, 1.0, True),
-    "colour": (0.0, 1.0, True),
-}
-"""Key -> (low, high, low included): sizes and masses the robot's world can hold."""
-_REQUIRED = ("shape", "size", "mass", "colour")
 _FROZEN = ConfigDict(frozen=True, extra="forbid")
+Unit = Annotated[float, Field(ge=0.0, le=1.0)]
 
 
-class CatalogueObject(BaseModel):
-    """One object of the catalogue, where it was written, and its label (if it has one)."""
+class ObjectEntry(BaseModel):
+    """One object as a catalogue file gives it."""
 
     model_config = _FROZEN
 
+    shape: Literal["cube", "sphere", "cylinder"] = Field(description="cube, sphere or cylinder")
+    size: float = Field(gt=0.01, le=0.12, description="edge or diameter (m)")
+    mass: float = Field(gt=0.0, le=2.0, description="kg")
+    colour: tuple[Unit, Unit, Unit] = Field(description="red, green, blue, each in [0, 1]")
+    friction: float = Field(0.8, ge=0.0, le=2.0, description="lateral friction coefficient")
+    likeness: float | None = Field(None, ge=0.0, le=1.0, description="the label, in [0, 1]")
+
+
+class Decisions(BaseModel):
+    """The words the decision runs."""
+
+    model_config = _FROZEN
+
+    accept: str = Field("ACCEPT", pattern=NAME_PATTERN, description="run to accept")
+    reject: str = Field("REJECT", pattern=NAME_PATTERN, description="run to reject")
+
+
+class ObjectsFile(BaseModel):
+    """An object catalogue file; ``kb schema objects`` prints its JSON Schema."""
+
+    model_config = ConfigDict(extra="forbid", title="groundwork object catalogue")
+
+    name: str | None = Field(None, description="the catalogue's name")
+    description: str | None = Field(None, description="the rule the labels follow, for people")
+    decisions: Decisions = Field(Decisions(), description="the words run to accept and reject")
+    held_out: list[str] = Field([], description="objects never trained on, judged after it")
+    objects: dict[str, ObjectEntry] = Field(
+        description="object name -> its properties",
+        json_schema_extra={"propertyNames": {"pattern": NAME_PATTERN}},
+    )
+
+
+OBJECT_KEYS = tuple(ObjectEntry.model_fields)
+_REQUIRED = tuple(k for k, f in ObjectEntry.model_fields.items() if f.is_required())
+_KIND_CODES = {
+    Kind.ENCODING: "E201",
+    Kind.SYNTAX: "E202",
+    Kind.FEATURE: "E202",
+    Kind.TYPE: "E203",
+    Kind.UNKNOWN_KEY: "E204",
+    Kind.VALUE: "E205",
+    Kind.DUPLICATE: "E207",
+    Kind.MISSING: "E208",
+}
+_RANGE_ERRORS = ("greater_than", "greater_than_equal", "less_than", "less_than_equal",
+                 "finite_number", "literal_error")  # fmt: skip
+
+
+class CatalogueObject(ObjectEntry):
+    """One object of the catalogue, where it was written, and its label (if it has one)."""
+
     name: str
-    shape: Literal["cube", "sphere", "cylinder"]
-    size: float
-    mass: float
-    colour: tuple[float, float, float]
-    friction: float = 0.8
-    likeness: float | None = None
     position: Position
 
 
@@ -138,8 +175,8 @@ class CatalogueError(KbError):
         self.path = path
         self.diagnostics = diagnostics
         errors = [d for d in diagnostics if d.code.startswith("E")]
-        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
-        super().__init__(f"{errors[0].format().splitlines()[0]}{more}")
+        listed = "\n".join(d.format() for d in errors)
+        super().__init__(f"the object catalogue {path} has {len(errors)} error(s):\n{listed}")
 
 
 @dataclass
@@ -188,14 +225,14 @@ def validate_catalogue(path: Path, shown_as: str | None = None) -> CatalogueRepo
     shown = shown_as or str(path)
     walker = _Walker(shown)
     try:
-        text = path.read_bytes().decode("utf-8")
-    except OSError as error:
-        walker.report("E201", None, f"cannot read the file: {error.strerror or error}")
-    except UnicodeDecodeError as error:
-        walker.report("E201", None, f"the file is not UTF-8 text (byte {error.start})",
-                      "save the file as UTF-8")  # fmt: skip
+        root, problems = yamlread.read(path)
+    except InputError as error:
+        walker.report("E201", None, f"cannot read the file: {error.problem}",
+                      "check the path and its permissions")  # fmt: skip
     else:
-        walker.walk(text)
+        walker.problems(problems)
+        if not problems:
+            walker.walk(root)
     report = walker.result
     report.diagnostics.sort(key=lambda d: (d.position.line, d.position.column, d.code))
     if not report.ok:
@@ -204,7 +241,8 @@ def validate_catalogue(path: Path, shown_as: str | None = None) -> CatalogueRepo
 
 
 class _Walker:
-    """Walks the YAML nodes of one catalogue, collecting objects and diagnostics."""
+    """Walks the nodes of one catalogue (the strict reader's), collecting objects and
+    diagnostics."""
 
     def __init__(self, shown: str) -> None:
         self.file = shown
@@ -212,134 +250,119 @@ class _Walker:
         self.declared: list[str] = []
         """Every object name the file declares, including those whose entry had an error."""
 
-    def at(self, node: yaml.Node | None) -> Position:
+    def at(self, node: Node | None) -> Position:
         if node is None:
             return Position(file=self.file, line=1, column=1)
-        mark = node.start_mark
-        return Position(file=self.file, line=mark.line + 1, column=mark.column + 1)
+        return Position(file=self.file, line=node.line, column=node.column)
 
     def report(
-        self, code: str, node: yaml.Node | None, message: str, hint: str = "",
+        self, code: str, node: Node | None, message: str, hint: str = "",
         notes: tuple[Note, ...] = (),
     ) -> None:  # fmt: skip
         self.result.diagnostics.append(
             Diagnostic(code=code, position=self.at(node), message=message, hint=hint, notes=notes)
         )
 
-    def walk(self, text: str) -> None:
-        try:
-            root = yaml.compose(text, Loader=yaml.SafeLoader)
-        except yaml.MarkedYAMLError as error:
-            mark = error.problem_mark
-            position = (
-                Position(file=self.file, line=mark.line + 1, column=mark.column + 1)
-                if mark
-                else Position(file=self.file, line=1, column=1)
+    def problems(self, problems: list[Problem], code: str | None = None) -> None:
+        """The reader's problems, as diagnostics (``code`` instead of the kind's, if given)."""
+        for problem in problems:
+            notes = tuple(
+                Note(position=Position(file=self.file, line=line, column=column), message=text)
+                for line, column, text in problem.notes
             )
             self.result.diagnostics.append(
-                Diagnostic(code="E202", position=position,
-                           message=f"not valid YAML: {error.problem}",
-                           hint="check the indentation and the quoting here")
-            )  # fmt: skip
-            return
-        except yaml.YAMLError as error:
-            self.report("E202", None, f"not valid YAML: {error}")
-            return
-        if not isinstance(root, yaml.MappingNode):
-            self.report("E203", root, "a catalogue is a mapping (name:, objects:, ...)",
+                Diagnostic(
+                    code=code or _KIND_CODES[problem.kind],
+                    position=Position(file=self.file, line=problem.line, column=problem.column),
+                    message=problem.message,
+                    hint=problem.hint,
+                    notes=notes,
+                )
+            )
+
+    def walk(self, root: Node | None) -> None:
+        if not isinstance(root, Mapping):
+            self.report("E211" if root is None else "E203", root,
+                        "a catalogue is a mapping (name:, objects:, ...)",
                         "start the file with 'objects:'")  # fmt: skip
             return
-        top = self.mapping(root, TOP_KEYS, "the top level")
-        name = self.text(top.get("name"), "name") or Path(self.file).stem
-        description = self.text(top.get("description"), "description") or ""
-        decisions = self.decisions(top.get("decisions"))
+        problems: list[Problem] = []
+        top = {key: value for key, _, value in yamlread.fields(root, TOP_KEYS, "the top level",
+                                                               problems)}  # fmt: skip
+        self.problems(problems)
+        rest = {key: value for key, value in top.items() if key not in ("objects", "held_out")}
+        header = self.model(ObjectsFile, {**rest, "objects": {}}, root, ())
         objects = self.objects(top.get("objects"), root)
         held_out = self.held_out(top.get("held_out"))
-        if self.result.ok:
+        if self.result.ok and header is not None:
             self.result.catalogue = Catalogue(
                 path=self.file,
-                name=name,
-                description=description,
-                decisions=decisions,
+                name=header.name or Path(self.file).stem,
+                description=header.description or "",
+                decisions=(header.decisions.accept, header.decisions.reject),
                 objects=tuple(objects),
                 held_out=held_out,
             )
 
-    def mapping(
-        self, node: yaml.MappingNode, allowed: tuple[str, ...], where: str
-    ) -> dict[str, yaml.Node]:
-        """The items of a fixed-key mapping, reporting repeated and unknown keys."""
-        seen: dict[str, yaml.Node] = {}
-        items: dict[str, yaml.Node] = {}
-        for key_node, value in node.value:
-            key = str(key_node.value)
-            if key in seen:
-                note = Note(position=self.at(seen[key]), message=f"{key!r} first given here")
-                self.report("E207", key_node, f"{key!r} is given twice in {where}",
-                            "keep one of them", (note,))  # fmt: skip
-                continue
-            seen[key] = key_node
-            if key not in allowed:
-                guess = closest(key, allowed)
+    def model(
+        self, model: type[ObjectsFile] | type[ObjectEntry], nodes: dict[str, object],
+        root: Node, prefix: tuple[str, ...],
+    ) -> BaseModel | None:  # fmt: skip
+        """``nodes`` (key -> node, or ready data) validated as ``model``; every pydantic error
+        a diagnostic placed on its node."""
+        problems: list[Problem] = []
+        data = {
+            key: to_python(value, problems) if isinstance(value, Node) else value
+            for key, value in nodes.items()
+        }
+        self.problems(problems)
+        if problems:
+            return None
+        try:
+            return model.model_validate(data)
+        except ValidationError as error:
+            for found in error.errors():
+                self.pydantic_error(found, root, prefix)
+            return None
+
+    def pydantic_error(self, found: dict, root: Node, prefix: tuple[str, ...]) -> None:
+        location = tuple(str(step) for step in found["loc"])
+        node = node_at(root, location)
+        named = [step for step in reversed(location) if not step.isdigit()]
+        where = " of ".join([*named, *prefix])
+        kind = found["type"]
+        given = node.value if isinstance(node, Scalar) else found.get("input")
+        if kind == "missing":
+            self.report("E208", root, f"{' '.join(prefix) or 'the file'} has no {location[-1]}",
+                        f"every object gives {', '.join(_REQUIRED)}")  # fmt: skip
+        elif kind == "string_pattern_mismatch":
+            self.report("E210", node, f"{where} is {given!r}, not a word name",
+                        "a word name is upper case: ACCEPT")  # fmt: skip
+        elif kind in _RANGE_ERRORS:
+            hint = ""
+            if kind == "literal_error":
+                guess = closest(str(given), SHAPES)
                 hint = f"did you mean {guess!r}? " if guess else ""
-                self.report("E204", key_node, f"unknown key {key!r} in {where}",
-                            f"{hint}({where} takes {', '.join(allowed)})")  # fmt: skip
-                continue
-            items[key] = value
-        return items
+                hint += f"(a shape is {', '.join(SHAPES)})"
+            self.report("E205", node, f"{where} is {given}: {found['msg']}", hint)
+        else:
+            self.report("E203", node, f"{where}: {found['msg']}")
 
-    def text(self, node: yaml.Node | None, key: str) -> str | None:
-        if node is None:
-            return None
-        if isinstance(node, yaml.ScalarNode):
-            return node.value
-        self.report("E203", node, f"{key!r} must be text")
-        return None
-
-    def number(self, node: yaml.Node, key: str, where: str) -> float | None:
-        """A number in the range of ``key``, or None after a diagnostic."""
-        tags = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
-        if not isinstance(node, yaml.ScalarNode) or node.tag not in tags:
-            self.report("E203", node, f"{key} of {where} must be a number")
-            return None
-        value = float(node.value.replace("_", ""))
-        low, high, low_included = RANGES[key]
-        inside = (value >= low if low_included else value > low) and value <= high
-        if not inside or math.isnan(value):
-            bracket = "[" if low_included else "("
-            self.report("E205", node, f"{key} of {where} is {node.value}, outside "
-                        f"{bracket}{low:g}, {high:g}]")  # fmt: skip
-            return None
-        return value
-
-    def decisions(self, node: yaml.Node | None) -> tuple[str, str]:
-        if node is None:
-            return ("ACCEPT", "REJECT")
-        if not isinstance(node, yaml.MappingNode):
-            self.report("E203", node, "decisions must be a mapping {accept: WORD, reject: WORD}")
-            return ("ACCEPT", "REJECT")
-        items = self.mapping(node, DECISION_KEYS, "decisions")
-        words = []
-        for key, default in zip(DECISION_KEYS, ("ACCEPT", "REJECT"), strict=True):
-            word = self.text(items.get(key), key) or default
-            if not NAME_RE.match(word):
-                self.report("E210", items[key], f"{word!r} is not a word name",
-                            "a word is upper case: ACCEPT")  # fmt: skip
-            words.append(word)
-        return (words[0], words[1])
-
-    def objects(self, node: yaml.Node | None, root: yaml.Node) -> list[CatalogueObject]:
-        if node is None or (isinstance(node, yaml.ScalarNode) and not node.value):
+    def objects(self, node: Node | None, root: Node) -> list[CatalogueObject]:
+        if node is None or (isinstance(node, Scalar) and node.is_null):
             self.report("E211", node or root, "the catalogue has no objects",
                         "add objects under 'objects:'")  # fmt: skip
             return []
-        if not isinstance(node, yaml.MappingNode):
+        if not isinstance(node, Mapping):
             self.report("E203", node, "'objects:' must be a mapping of names to properties")
             return []
         found: list[CatalogueObject] = []
-        first: dict[str, yaml.Node] = {}
-        for key_node, value in node.value:
-            name = str(key_node.value)
+        first: dict[str, Scalar] = {}
+        for key_node, value in node.items:
+            if not isinstance(key_node, Scalar):
+                self.report("E203", key_node, "an object's name must be text")
+                continue
+            name = key_node.value
             if name in first:
                 note = Note(position=self.at(first[name]), message=f"{name} first defined here")
                 self.report("E206", key_node, f"object {name} is defined twice",
@@ -358,64 +381,33 @@ class _Walker:
             self.report("E211", node, "the catalogue has no objects")
         return found
 
-    def object(self, name: str, name_node: yaml.Node, node: yaml.Node) -> CatalogueObject | None:
+    def object(self, name: str, name_node: Scalar, node: Node) -> CatalogueObject | None:
         where = f"object {name}"
-        if not isinstance(node, yaml.MappingNode):
+        if not isinstance(node, Mapping):
             self.report("E203", node, f"{where} must be a mapping of its properties",
                         "e.g. {shape: cube, size: 0.05, mass: 0.1, colour: [1, 0, 0]}")  # fmt: skip
             return None
-        items = self.mapping(node, OBJECT_KEYS, where)
-        values: dict[str, object] = {}
-        ok = True
-        for key in _REQUIRED:
-            if key not in items:
-                self.report("E208", name_node, f"{where} has no {key}",
-                            f"every object gives {', '.join(_REQUIRED)}")  # fmt: skip
-                ok = False
-        for key, value in items.items():
-            if key == "shape":
-                shape = self.text(value, key)
-                if shape not in SHAPES:
-                    guess = closest(str(shape), SHAPES)
-                    hint = f"did you mean {guess!r}? " if guess else ""
-                    self.report("E205", value, f"shape of {where} is {shape!r}",
-                                f"{hint}(a shape is {', '.join(SHAPES)})")  # fmt: skip
-                    ok = False
-                values[key] = shape
-            elif key == "colour":
-                colour = self.colour(value, where)
-                ok = ok and colour is not None
-                values[key] = colour
-            else:
-                number = self.number(value, key, where)
-                ok = ok and number is not None
-                values[key] = number
+        problems: list[Problem] = []
+        items = {key: value for key, _, value in yamlread.fields(node, OBJECT_KEYS, where,
+                                                                 problems)}  # fmt: skip
+        self.problems(problems)
         if "likeness" not in items:
             self.report("W201", name_node, f"{where} has no likeness label",
                         "it can be judged but not trained on")  # fmt: skip
-        if not ok:
+        entry = self.model(ObjectEntry, items, node, (where,))
+        if entry is None or problems:
             return None
-        return CatalogueObject(name=name, position=self.at(name_node), **values)  # type: ignore[arg-type]
+        return CatalogueObject(name=name, position=self.at(name_node), **entry.model_dump())
 
-    def colour(self, node: yaml.Node, where: str) -> tuple[float, float, float] | None:
-        if not isinstance(node, yaml.SequenceNode) or len(node.value) != 3:
-            self.report("E203", node, f"colour of {where} must be [red, green, blue]",
-                        "three numbers in [0, 1]: [0.8, 0.1, 0.1]")  # fmt: skip
-            return None
-        parts = [self.number(part, "colour", where) for part in node.value]
-        if any(part is None for part in parts):
-            return None
-        return (float(parts[0]), float(parts[1]), float(parts[2]))  # type: ignore[arg-type]
-
-    def held_out(self, node: yaml.Node | None) -> tuple[str, ...]:
+    def held_out(self, node: Node | None) -> tuple[str, ...]:
         if node is None:
             return ()
-        if not isinstance(node, yaml.SequenceNode):
+        if not isinstance(node, Seq):
             self.report("E203", node, "held_out must be a list of object names")
             return ()
         held: list[str] = []
-        for item in node.value:
-            name = str(item.value) if isinstance(item, yaml.ScalarNode) else ""
+        for item in node.items:
+            name = item.value if isinstance(item, Scalar) else ""
             if name not in self.declared:
                 guess = closest(name, self.declared)
                 hint = f"did you mean {guess!r}?" if guess else "list objects of 'objects:'"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/objects.schema.json
 # The objects the robot is shown (the paper's Section III.A), with how much it likes each.
 # Validate: kb validate --objects lexicon/objects.yaml
 name: objects

@@ -18,11 +18,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from groundwork.errors import UsageError
+from groundwork.errors import UnknownNameError, UsageError
 from kb.objects import Catalogue, CatalogueObject, load_catalogue
 from net.perception import PathwayConfig, decision_accuracy, encode, likeness_rmse, train_pathway
 
 if TYPE_CHECKING:
+    from groundwork.yamlread import Mapping
     from kb.knowledge import KnowledgeBase
     from net.perception import Pathway
     from net.perception_checkpoint import CatalogueRef
@@ -181,57 +182,60 @@ def load_decision_scene(path: Path) -> tuple[CatalogueObject | None, Scene]:
     ``from`` is relative to the scene file's directory. Without ``from``, the file is an
     ordinary scene (``sim.load_scene``) and the object's properties are its own.
     """
-    import yaml
     from pydantic import ValidationError
 
     import sim
-    from groundwork.files import read_text
+    from groundwork import yamlread
+    from groundwork.yamlmodel import to_python
 
-    text = read_text(path)
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError:
-        root = None  # sim.load_scene reports it with its line
-    node = _object_node(root)
-    if node is None:
+    root, problems = yamlread.read(path)
+    node = _object_reference(root) if not problems else None
+    if node is None:  # an ordinary scene, or one whose problems sim reports
         return None, sim.load_scene(path)
-    line = node.start_mark.line + 1
-    data = yaml.safe_load(text)
+    data = to_python(root, problems)
+    assert isinstance(data, dict)
     reference = dict(data["object"])
     unknown = sorted(set(reference) - set(SCENE_REFERENCE_KEYS))
     if unknown or "name" not in reference:
         problem = (
-            f"a catalogue object's properties come from the catalogue, not the scene "
+            "a catalogue object's properties come from the catalogue, not the scene "
             f"({', '.join(unknown)})"
             if unknown
             else "object: names a catalogue (from:) but no object (name:)"
         )
-        raise sim.SceneError(problem + f"; object: takes {', '.join(SCENE_REFERENCE_KEYS)}",
-                             str(path), line)  # fmt: skip
+        raise sim.SceneError(f"{problem}; object: takes {', '.join(SCENE_REFERENCE_KEYS)}",
+                             str(path), node.line)  # fmt: skip
     catalogue = load_catalogue(path.parent / str(reference.pop("from")))
-    obj = catalogue[str(reference.pop("name"))]
+    try:
+        obj = catalogue[str(reference.pop("name"))]
+    except UnknownNameError as error:
+        raise sim.SceneError(str(error), str(path), node.line) from None
     data["object"] = {**_properties(obj), **reference}
     try:
         return obj, sim.Scene.model_validate(data)
     except ValidationError as error:
         first = error.errors()[0]
         where = ".".join(str(part) for part in first["loc"]) or "scene"
-        raise sim.SceneError(f"{where}: {first['msg']}", str(path), line) from None
+        raise sim.SceneError(f"{where}: {first['msg']}", str(path), node.line) from None
 
 
-def _object_node(root: object) -> object:
+def _object_reference(root: object) -> Mapping | None:
     """The ``object:`` mapping of a scene if it names a catalogue (``from:``), else None."""
-    import yaml
+    from groundwork.yamlread import Mapping, Scalar
 
-    if not isinstance(root, yaml.MappingNode):
+    if not isinstance(root, Mapping):
         return None
-    for key, value in root.value:
-        names = isinstance(value, yaml.MappingNode) and any(
-            k.value == "from" for k, _ in value.value
-        )
-        if key.value == "object" and names:
+    for key, value in root.items:
+        is_object = isinstance(key, Scalar) and key.value == "object"
+        if is_object and isinstance(value, Mapping) and _names_catalogue(value):
             return value
     return None
+
+
+def _names_catalogue(node: Mapping) -> bool:
+    from groundwork.yamlread import Scalar
+
+    return any(isinstance(key, Scalar) and key.value == "from" for key, _ in node.items)
 
 
 # -- deciding -----------------------------------------------------------------------------------

@@ -1,0 +1,3 @@
+decisions: {accept: take, reject: REJECT}  # <- E210
+objects:
+  red ball: {shape: sphere, size: 0.05, mass: 0.1, colour: [1, 0, 0], likeness: 0.9}  # <- E210
