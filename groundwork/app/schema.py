@@ -19,6 +19,7 @@ SCHEMAS = Registry(
         "lexicon": "kb.file_format:LexiconFile",
         "scene": "sim.scene:Scene",
         "config": "net.config:TrainingConfig",
+        "objects": "kb.objects:ObjectsFile",
     },
 )
 """File kind -> the pydantic model of its format."""
