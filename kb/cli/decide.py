@@ -191,3 +191,14 @@ def _print(result: Decision) -> None:
         click.echo(f"  {span}  {word:<{width}}  {mark}  {action.reason}")
     achieved = sum(action.achieved for action in result.episode.actions)
     click.echo(f"{achieved}/{len(result.episode.actions)} outcomes achieved")
+
+
+def perception_text(data: dict) -> str:
+    """The perceptual pathway's lines of ``kb train --objects`` (from its summary)."""
+    accuracy, rmse = data["held_out_accuracy"], data["held_out_rmse"]
+    return (
+        f"perceptual pathway on {data['catalogue']} ({data['training_objects']} objects trained,"
+        f" {data['held_out_objects']} held out, {len(data['seeds'])} seeds):\n"
+        f"  held-out decision accuracy {accuracy['mean']:.1%} +- {accuracy['sd']:.1%}\n"
+        f"  held-out likeness RMSE     {rmse['mean']:.3f} +- {rmse['sd']:.3f}"
+    )
