@@ -21,6 +21,7 @@ import kb
 import net
 import net.checkpoint
 from groundwork import files
+from groundwork.app.decide import train_perception
 from groundwork.errors import GroundworkError
 from kb.cli.common import (
     echo_json,
@@ -30,7 +31,9 @@ from kb.cli.common import (
     quiet_option,
     word_argument,
 )
+from kb.cli.decide import perception_text
 from kb.knowledge import KnowledgeBase
+from kb.objects import load_catalogue
 from net import report
 from net.config import Presentation
 from net.curriculum import Progress
@@ -107,6 +110,11 @@ force_option = click.option(
 @force_option
 @format_option("text", "json")
 @quiet_option
+@click.option(
+    "--objects",
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="Also train the perceptual pathway on this object catalogue (kb decide uses it).",
+)
 @config_options
 def train(
     paths: tuple[Path, ...],
@@ -117,6 +125,7 @@ def train(
     force: bool,
     output_format: str,
     quiet: bool,
+    objects: Path | None,
     **settings: Any,
 ) -> None:
     """Train the grounding network on a lexicon, level by level, once per seed.
@@ -125,6 +134,7 @@ def train(
     (seed-K.safetensors and seed-K.json), summary.json and the RMSE figures to --out.
     """
     base = load_base(paths)
+    catalogue = load_catalogue(objects) if objects is not None else None
     config = net.load_config(config_file, _overrides(settings))
     out = out or Path("runs") / f"train-{files.slug(base.lexicon.name, 'lexicon')}"
     seeds = range(first_seed, first_seed + n_seeds)
@@ -135,6 +145,10 @@ def train(
             seconds = time.perf_counter() - started
         summary = {**summarise(run), "seconds": round(seconds, 3)}
         net.write_checkpoint(run, staging)
+        if catalogue is not None:
+            perception = train_perception(catalogue, seeds)
+            perception.save(staging)
+            summary["perception"] = perception.as_json()
         write_figures(run, staging)
         files.write_json(staging / "summary.json", summary)
     if output_format == "json":
@@ -142,6 +156,8 @@ def train(
         return
     click.echo(f"# {base.lexicon.name}: {len(seeds)} seeds, {seconds:.1f} s\n")
     click.echo(report.run_text(summary) + "\n")
+    if catalogue is not None:
+        click.echo(perception_text(summary["perception"]) + "\n")
     click.echo(f"wrote {len(seeds)} checkpoints, summary.json and figures to {out}")
 
 
