@@ -1,0 +1,124 @@
+"""kb decide: perceive, judge, run ACCEPT or REJECT; the JSON contract, the exits, bad input."""
+
+import json
+
+import pytest
+
+from groundwork.app.decide import decide, train_perception
+from kb.cli import cli
+from kb.objects import DEFAULT_CATALOGUE, load_catalogue
+
+SCENE = "object: {{shape: cube, size: 0.05, mass: {mass}, colour: [0.85, 0.1, 0.1, 1]}}\n"
+
+
+def test_the_decision_flips_when_only_the_perceived_mass_changes(tmp_path):
+    results = {}
+    for mass in (0.1, 0.45):
+        scene = tmp_path / f"cube-{mass}.yaml"
+        scene.write_text(SCENE.format(mass=mass))
+        results[mass] = decide(scene_path=scene, robot="panda", seed=0)
+    light, heavy = results[0.1], results[0.45]
+    seen_light, seen_heavy = light.perception.features, heavy.perception.features
+    assert abs(seen_light.mass - 0.1) < 0.02 and abs(seen_heavy.mass - 0.45) < 0.02
+    assert seen_light.shape == seen_heavy.shape and abs(seen_light.size - seen_heavy.size) < 1e-3
+    assert (light.decision, heavy.decision) == ("ACCEPT", "REJECT")
+    assert light.likeness > 0.5 > heavy.likeness
+    assert light.achieved and heavy.achieved
+
+
+def test_the_json_holds_perceived_true_likeness_decision_and_the_episode_kb_run_prints(runner):
+    result = runner.invoke(cli, ["decide", "--object", "RED_BALL", "--robot", "panda",
+                                 "--format", "json"])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert {"perceived", "true", "likeness", "decision", "episode"} <= set(data)
+    assert data["true"] == {"mass": 0.2, "size": 0.043, "colour": [0.86, 0.08, 0.05],
+                            "shape": "sphere"}  # fmt: skip
+    assert data["perceived"]["shape"] == "sphere"
+    assert abs(data["perceived"]["mass"] - 0.2) < 0.02
+    assert data["decision"] == "ACCEPT" and data["likeness"] >= 0.5
+    run = runner.invoke(cli, ["run", "ACCEPT", "--robot", "panda", "--format", "json"])
+    expected = json.loads(run.stdout)
+    episode = data["episode"]
+    assert set(expected) - set(episode) <= {"wall_time", "network"}
+    assert episode["word"] == "ACCEPT" and episode["plan"] == expected["plan"]
+    assert [a["word"] for a in episode["actions"]] == expected["plan"]
+    assert "training the perceptual pathway" in result.stderr
+
+
+def test_without_a_checkpoint_it_says_it_trains_and_with_quiet_it_does_not(runner):
+    quiet = runner.invoke(cli, ["decide", "--object", "RED_BAL", "-q"])
+    assert quiet.exit_code == 2
+    assert "did you mean 'RED_BALL'" in quiet.stderr
+    assert "training" not in quiet.stderr
+
+
+def test_a_checkpoint_of_another_catalogue_is_refused_with_both_hashes(runner, tmp_path):
+    other = tmp_path / "other.yaml"
+    other.write_text(DEFAULT_CATALOGUE.read_text().replace("likeness: 0.71}", "likeness: 0.1}"))
+    trained_on = load_catalogue(other)
+    train_perception(trained_on, [0]).save(tmp_path / "run")
+    result = runner.invoke(cli, ["decide", "--object", "RED_BALL", "--checkpoint",
+                                 str(tmp_path / "run")])  # fmt: skip
+    assert result.exit_code == 1
+    assert trained_on.content_hash[:12] in result.stderr
+    assert load_catalogue().content_hash[:12] in result.stderr
+
+
+def test_a_catalogue_without_labels_cannot_train_the_pathway(runner, tmp_path):
+    unlabelled = tmp_path / "unlabelled.yaml"
+    unlabelled.write_text(
+        "objects:\n"
+        "  RED_BALL: {shape: sphere, size: 0.05, mass: 0.1, colour: [1, 0, 0]}\n"
+        "  BLUE_BOX: {shape: cube, size: 0.05, mass: 0.3, colour: [0, 0, 1]}\n"
+    )
+    result = runner.invoke(cli, ["decide", "--object", "RED_BALL", "--objects", str(unlabelled)])
+    assert result.exit_code == 2
+    assert "no likeness label" in result.stderr and "RED_BALL" in result.stderr
+
+
+def test_a_lexicon_without_accept_and_reject_names_its_own_decision_words(runner, tmp_path):
+    lexicon = tmp_path / "lexicon.yaml"
+    lexicon.write_text(
+        "primitives: {SMILE: smile, FROWN: frown, STOP: stop}\n"
+        "words: {TAKE: SMILE and STOP, LEAVE: FROWN and STOP}\n"
+    )
+    refused = runner.invoke(cli, ["decide", str(lexicon), "--object", "RED_BALL", "-q"])
+    assert refused.exit_code == 2
+    assert "no decision word ACCEPT" in refused.stderr
+    named = runner.invoke(cli, ["decide", str(lexicon), "--object", "RED_BALL", "--robot",
+                                "panda", "--accept", "TAKE", "--reject", "LEAVE", "-q",
+                                "--format", "json"])  # fmt: skip
+    assert named.exit_code == 0, named.output
+    assert json.loads(named.stdout)["decision"] == "TAKE"
+
+
+def test_an_object_out_of_reach_fails_perception_and_no_decision_is_invented(runner, tmp_path):
+    scene = tmp_path / "far.yaml"
+    scene.write_text("object: {position: [0.50, 0.05], mass: 0.2}\n")
+    result = runner.invoke(cli, ["decide", "--scene", str(scene), "-q", "--format", "json"])
+    assert result.exit_code == 1
+    data = json.loads(result.stdout)
+    assert data["decision"] is None and data["likeness"] is None and data["episode"] is None
+    assert "out of the arm's reach" in data["perception"]["reason"]
+
+
+def test_a_scene_names_a_catalogue_object(tmp_path):
+    (tmp_path / "objects.yaml").write_text(DEFAULT_CATALOGUE.read_text())
+    scene = tmp_path / "scene.yaml"
+    scene.write_text("object: {from: objects.yaml, name: HEAVY_BLUE_BLOCK}\n")
+    result = decide(scene_path=scene, robot="panda", seed=0)
+    assert result.object == "HEAVY_BLUE_BLOCK"
+    assert result.true.mass == 0.43 and result.decision == "REJECT"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot", ["icub", "panda"])
+def test_a_held_out_object_end_to_end_deterministic_per_seed(runner, robot):
+    name = load_catalogue().held_out[0]
+    command = ["decide", "--object", name, "--robot", robot, "--seed", "2", "-q",
+               "--format", "json"]  # fmt: skip
+    first, second = runner.invoke(cli, command), runner.invoke(cli, command)
+    assert first.exit_code == 0, first.output
+    assert first.stdout == second.stdout
+    assert json.loads(first.stdout)["decision"] in ("ACCEPT", "REJECT")

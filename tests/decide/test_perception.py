@@ -1,0 +1,55 @@
+"""PERCEIVE measures the object with the robot's own camera and by lifting it: its errors stay
+within stated bounds on catalogue objects, and what it cannot do it says, without a guess."""
+
+import pytest
+
+from groundwork.app.decide import perceive, scene_of
+from kb.objects import load_catalogue
+from sim import Scene, SceneObject, simulate
+
+CATALOGUE = load_catalogue()
+BOUNDS = {"mass": 0.02, "size": 0.003, "colour": 0.1}
+"""kg, m, and per RGB channel: the largest errors allowed."""
+
+
+def check_within_bounds(name: str, robot: str) -> None:
+    obj = CATALOGUE[name]
+    perception = perceive(scene_of(obj), robot=robot, seed=1)
+    assert perception.failure is None, perception.failure
+    seen = perception.features
+    assert seen.shape == obj.shape
+    assert abs(seen.mass - obj.mass) < BOUNDS["mass"]
+    assert abs(seen.size - obj.size) < BOUNDS["size"]
+    assert max(abs(a - b) for a, b in zip(seen.colour, obj.colour, strict=True)) < BOUNDS["colour"]
+
+
+@pytest.mark.parametrize("name", ["LIGHT_PINK_BALL", "HEAVY_BLUE_BLOCK", "BROWN_CAN"])
+def test_the_panda_measures_catalogue_objects_within_bounds(name):
+    check_within_bounds(name, "panda")
+
+
+@pytest.mark.parametrize("name", ["RED_BALL", "LIGHT_GREEN_CAN"])
+def test_icub_measures_catalogue_objects_within_bounds(name):
+    check_within_bounds(name, "icub")
+
+
+def test_the_outcome_says_what_was_measured():
+    action = simulate(["perceive"], robot="panda", seed=0).actions[0]
+    assert action.achieved
+    assert action.reason.startswith("measured mass 0.10 kg, colour (0.8")
+    assert action.reason.endswith("cube, 5.0 cm")
+
+
+def test_an_object_out_of_reach_is_not_weighed_and_perception_says_why():
+    far = Scene(object=SceneObject(position=(0.50, 0.05), mass=0.2))  # seen, not reached
+    perception = perceive(far, robot="icub", seed=0)
+    assert perception.features is None
+    assert "cannot lift the object to weigh it" in perception.failure
+    assert not perception.episode.achieved
+
+
+def test_an_object_that_slips_from_the_fingers_is_not_weighed():
+    slippery = Scene(object=SceneObject(mass=1.8, friction=0.05))
+    perception = perceive(slippery, robot="panda", seed=0)
+    assert perception.features is None
+    assert "cannot lift" in perception.failure
