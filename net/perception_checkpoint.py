@@ -100,6 +100,7 @@ def load_pathway(
             directory, "holds no perceptual pathway (no perception.json)",
             "train one on the object catalogue (kb train --objects FILE --out DIR)",
         )  # fmt: skip
+    files.check_complete(directory, kind="checkpoint", verify=[META, WEIGHTS])
     try:
         meta = PathwayMeta.model_validate_json(files.read_bytes(path))
     except GroundworkError as error:

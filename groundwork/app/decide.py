@@ -23,8 +23,8 @@ from kb.objects import Catalogue, CatalogueObject, load_catalogue
 from net.perception import PathwayConfig, decision_accuracy, encode, likeness_rmse, train_pathway
 
 if TYPE_CHECKING:
+    from groundwork.app.robot import RunResult
     from groundwork.yamlread import Mapping
-    from kb.knowledge import KnowledgeBase
     from net.perception import Pathway
     from net.perception_checkpoint import CatalogueRef
     from sim import Episode, Scene
@@ -139,13 +139,17 @@ def perceive(
     seed: int | None = 0,
     frames: Path | None = None,
     video: Path | None = None,
+    force: bool = False,
 ) -> Perception:
-    """Let ``robot`` perceive the object of ``scene`` (PERCEIVE, one episode)."""
+    """Let ``robot`` perceive the object of ``scene`` (PERCEIVE, one episode); ``frames`` and
+    ``video`` record it (an existing one is refused unless ``force``)."""
     import sim
+    from groundwork.app.robot import check_outputs
     from sim.perception import Features
 
+    check_outputs(frames, video, None, force)
     episode = sim.simulate(["perceive"], robot=robot, seed=seed, scene=scene,
-                           frames=frames, video=video)  # fmt: skip
+                           frames=frames, video=video, force=force)  # fmt: skip
     action = episode.actions[0]
     if not action.achieved:
         return Perception(episode, None, action.reason)
@@ -254,16 +258,21 @@ class Decision:
     threshold: float
     decision: str | None
     """ACCEPT or REJECT (or the lexicon's own decision words)."""
-    plan: tuple[str, ...]
-    episode: Episode | None
+    run: RunResult | None
+    """The chosen word run on the robot (``groundwork.app.robot.run_word``)."""
     trained: PerceptionRun | None
     """The pathway trained for this decision (None when it came from a checkpoint)."""
     network_seed: int
 
     @property
+    def episode(self) -> Episode | None:
+        """The chosen word's episode."""
+        return self.run.episode if self.run is not None else None
+
+    @property
     def achieved(self) -> bool:
         """A decision was made and every outcome of the chosen word was achieved."""
-        return self.episode is not None and self.episode.achieved
+        return self.run is not None and self.run.achieved
 
 
 def decide(
@@ -280,6 +289,7 @@ def decide(
     seed: int | None = 0,
     frames: Path | None = None,
     video: Path | None = None,
+    force: bool = False,
 ) -> Decision:
     """Perceive the object (catalogue ``object_name``, or the object of ``scene_path``), judge
     it with the perceptual pathway (from ``checkpoint``, or trained now on the catalogue), and
@@ -311,52 +321,23 @@ def decide(
                 f"{accept} and {reject}, or name its own decision words"
             )
     trained, pathway, used_seed = _pathway(catalogue, checkpoint, network_seed, threshold)
-    perception = perceive(scene, robot, seed, *_recordings(frames, video, "perceive"))
+    perception = perceive(scene, robot, seed, *_recordings(frames, video, "perceive"), force)
     true = _true_features(scene)
     name = obj.name if obj is not None else None
     if perception.features is None:
-        return Decision(name, true, perception, None, threshold, None, (), None, trained,
-                        used_seed)  # fmt: skip
+        return Decision(name, true, perception, None, threshold, None, None, trained, used_seed)
     f = perception.features
     likeness = float(pathway.likeness([encode(f.mass, f.size, f.colour, f.shape)])[0, 0])
     word = accept if likeness >= threshold else reject
-    plan, episode = _run_word(
-        base, word, robot, seed, scene, checkpoint, network_seed,
-        *_recordings(frames, video, word),
+    from groundwork.app.robot import run_word
+
+    where, recording = _recordings(frames, video, word)
+    run = run_word(
+        base, word, robot=robot, seed=seed, scene=scene, checkpoint=checkpoint,
+        network_seed=used_seed if checkpoint else None, frames=where, video=recording,
+        force=force,
     )  # fmt: skip
-    return Decision(name, true, perception, likeness, threshold, word, plan, episode, trained,
-                    used_seed)  # fmt: skip
-
-
-def _run_word(
-    base: KnowledgeBase,
-    word: str,
-    robot: str,
-    seed: int | None,
-    scene: Scene,
-    checkpoint: Path | None,
-    network_seed: int | None,
-    frames: Path | None,
-    video: Path | None,
-) -> tuple[tuple[str, ...], Episode]:
-    """The primitive words of ``word`` (its expansion, or what the word network of
-    ``checkpoint`` activates) and their episode on the robot."""
-    import sim
-
-    if checkpoint is None:
-        words = base.expand(word).sequence
-    else:
-        import net
-
-        words = net.load_checkpoint(checkpoint, base, network_seed).active_primitives(word)
-    plan = []
-    for primitive in words:
-        motor = base[primitive].motor
-        if motor is None:
-            raise UsageError(f"primitive {primitive} names no motor program")
-        plan.append(motor)
-    episode = sim.simulate(plan, robot=robot, seed=seed, scene=scene, frames=frames, video=video)
-    return words, episode
+    return Decision(name, true, perception, likeness, threshold, word, run, trained, used_seed)
 
 
 def _pathway(

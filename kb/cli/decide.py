@@ -63,6 +63,7 @@ if TYPE_CHECKING:
     help="Save the chosen word's episode as a video (.mp4 or .gif); PERCEIVE's goes "
     "beside it as STEM-perceive.SUFFIX.",
 )
+@click.option("--force", is_flag=True, help="Replace frames and videos that exist.")
 @quiet_option
 def decide(
     paths: tuple[Path, ...],
@@ -79,6 +80,7 @@ def decide(
     output_format: str,
     frames: Path | None,
     video: Path | None,
+    force: bool,
     quiet: bool,
 ) -> None:
     """Show the robot an object: it perceives it, judges it, and runs ACCEPT or REJECT.
@@ -114,6 +116,7 @@ def decide(
         seed=seed,
         frames=frames,
         video=video,
+        force=force,
     )
     if result.trained is not None and not quiet:
         run = result.trained
@@ -141,7 +144,7 @@ def as_json(result: Decision) -> dict[str, object]:
         "likeness": None if result.likeness is None else round(result.likeness, 6),
         "threshold": result.threshold,
         "decision": result.decision,
-        "episode": _episode_json(result) if result.episode else None,
+        "episode": result.run.as_json() if result.run else None,
         "perception": {
             "achieved": features is not None,
             "reason": result.perception.failure or result.perception.episode.actions[0].reason,
@@ -149,21 +152,6 @@ def as_json(result: Decision) -> dict[str, object]:
         },
         "network_seed": result.network_seed,
         "pathway": result.trained.as_json() if result.trained else "checkpoint",
-    }
-
-
-def _episode_json(result: Decision) -> dict[str, object]:
-    """What ``kb run WORD --format json`` prints for the chosen word's episode."""
-    assert result.episode is not None
-    actions = [
-        {"word": word, **action.as_json()}
-        for action, word in zip(result.episode.actions, result.plan, strict=True)
-    ]
-    return {
-        "word": result.decision,
-        "plan": list(result.plan),
-        **result.episode.as_json(),
-        "actions": actions,
     }
 
 
@@ -178,19 +166,22 @@ def _print(result: Decision) -> None:
         return
     click.echo(f"  perceived: {perception.features.describe()}")
     click.echo(f"  true:      {result.true.describe()}")
-    assert result.likeness is not None and result.episode is not None
+    assert result.likeness is not None and result.run is not None
+    plan, episode = result.run.plan.primitives, result.run.episode
     side = ">=" if result.likeness >= result.threshold else "<"
     click.echo(
         f"likeness {result.likeness:.2f} {side} threshold {result.threshold:.2f}: {result.decision}"
     )
-    click.echo(f"{result.decision}: {' '.join(result.plan)}")
-    width = max((len(word) for word in result.plan), default=0)
-    for action, word in zip(result.episode.actions, result.plan, strict=True):
+    click.echo(f"{result.decision}: {' '.join(plan)}")
+    width = max((len(word) for word in plan), default=0)
+    for action, word in zip(episode.actions, plan, strict=True):
         mark = "ok  " if action.achieved else ("skip" if not action.ran else "FAIL")
         span = f"{action.start:6.2f}-{action.end:6.2f} s"
         click.echo(f"  {span}  {word:<{width}}  {mark}  {action.reason}")
-    achieved = sum(action.achieved for action in result.episode.actions)
-    click.echo(f"{achieved}/{len(result.episode.actions)} outcomes achieved")
+    achieved = sum(action.achieved for action in episode.actions)
+    click.echo(f"{achieved}/{len(episode.actions)} outcomes achieved")
+    for path in (*result.perception.episode.files, *result.run.files):
+        click.echo(f"wrote {path}")
 
 
 def perception_text(data: dict) -> str:

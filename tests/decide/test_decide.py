@@ -4,6 +4,7 @@ import json
 
 import pytest
 
+from groundwork import files
 from groundwork.app.decide import decide, train_perception
 from kb.cli import cli
 from kb.objects import DEFAULT_CATALOGUE, load_catalogue
@@ -40,7 +41,7 @@ def test_the_json_holds_perceived_true_likeness_decision_and_the_episode_kb_run_
     run = runner.invoke(cli, ["run", "ACCEPT", "--robot", "panda", "--format", "json"])
     expected = json.loads(run.stdout)
     episode = data["episode"]
-    assert set(expected) - set(episode) <= {"wall_time", "network"}
+    assert set(episode) == set(expected)
     assert episode["word"] == "ACCEPT" and episode["plan"] == expected["plan"]
     assert [a["word"] for a in episode["actions"]] == expected["plan"]
     assert "training the perceptual pathway" in result.stderr
@@ -57,7 +58,8 @@ def test_a_checkpoint_of_another_catalogue_is_refused_with_both_hashes(runner, t
     other = tmp_path / "other.yaml"
     other.write_text(DEFAULT_CATALOGUE.read_text().replace("likeness: 0.71}", "likeness: 0.1}"))
     trained_on = load_catalogue(other)
-    train_perception(trained_on, [0]).save(tmp_path / "run")
+    with files.run_directory(tmp_path / "run", kind="checkpoint") as staging:
+        train_perception(trained_on, [0]).save(staging)
     result = runner.invoke(cli, ["decide", "--object", "RED_BALL", "--checkpoint",
                                  str(tmp_path / "run")])  # fmt: skip
     assert result.exit_code == 1

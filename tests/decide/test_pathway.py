@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 import torch
 
+from groundwork import files
 from groundwork.app.decide import object_inputs, train_perception
 from kb.objects import load_catalogue
 from net.errors import CheckpointError
@@ -64,17 +65,29 @@ def test_trained_on_the_catalogue_it_decides_most_held_out_objects_right(catalog
 
 def test_a_checkpoint_round_trips_and_refuses_another_catalogue(catalogue, tmp_path):
     run = train_perception(catalogue, [2, 3], FAST)
-    run.save(tmp_path)
-    pathway, meta = load_pathway(tmp_path, catalogue.content_hash, 3)
+    with files.run_directory(tmp_path / "run", kind="checkpoint") as staging:
+        run.save(staging)
+    pathway, meta = load_pathway(tmp_path / "run", catalogue.content_hash, 3)
     inputs = object_inputs(catalogue.testing)
     assert np.array_equal(pathway.likeness(inputs)[0], run.pathway.likeness(inputs)[1])
     assert meta.held_out_accuracy == run.held_out_accuracy.tolist()
     with pytest.raises(CheckpointError) as refused:
-        load_pathway(tmp_path, "f" * 64)
+        load_pathway(tmp_path / "run", "f" * 64)
     assert catalogue.content_hash[:12] in str(refused.value) and "ffffffffffff" in str(
         refused.value
     )
     with pytest.raises(CheckpointError, match="no seed 9"):
-        load_pathway(tmp_path, catalogue.content_hash, 9)
+        load_pathway(tmp_path / "run", catalogue.content_hash, 9)
     with pytest.raises(CheckpointError, match="no perceptual pathway"):
         load_pathway(tmp_path / "elsewhere", catalogue.content_hash)
+
+
+def test_a_changed_weights_file_is_refused(catalogue, tmp_path):
+    with files.run_directory(tmp_path / "run", kind="checkpoint") as staging:
+        train_perception(catalogue, [0], FAST).save(staging)
+    weights = tmp_path / "run" / "perception.safetensors"
+    data = bytearray(weights.read_bytes())
+    data[-1] ^= 1
+    weights.write_bytes(bytes(data))
+    with pytest.raises(Exception, match="manifest"):
+        load_pathway(tmp_path / "run", catalogue.content_hash)
