@@ -1,24 +1,51 @@
 """The grounding network: trained level by level, by direct grounding then grounding transfer.
 
+Two architectures (``net.architecture.ARCHITECTURES``): the 2011 network (``model: mlp``, a set
+of primitives per word) and a recurrent one (``model: recurrent``, a sequence). Importing
+``net`` does not import torch: training runs in compiled numpy code, and torch is loaded only
+for the modules a user holds (``GroundedNet``, ``RecurrentNet``, ``run.network``,
+``load_checkpoint``).
+
 >>> import kb, net
 >>> run = net.train(kb.load(), net.TrainingConfig(iterations=3000), seeds=[0])
 >>> run.network(0).active_primitives("ACCEPT")
 ('GRASP', 'STOP', 'SMILE')
 """
 
+from typing import TYPE_CHECKING
+
+from net.architecture import ACTIVE_THRESHOLD, ARCHITECTURES, Network
 from net.checkpoint import load_checkpoint, save_checkpoint, write_checkpoint
 from net.config import TrainingConfig, load_config
 from net.curriculum import train
 from net.errors import CheckpointError, ConfigError
-from net.model import ACTIVE_THRESHOLD, GroundedNet
 from net.results import LevelResult, TrainingRun
+
+if TYPE_CHECKING:
+    from net.model import GroundedNet
+    from net.recurrent_model import RecurrentNet
+
+_MODULES = {"GroundedNet": "net.model", "RecurrentNet": "net.recurrent_model"}
+
+
+def __getattr__(name: str) -> object:
+    """The torch modules, imported (with torch) only when asked for."""
+    if name in _MODULES:
+        import importlib
+
+        return getattr(importlib.import_module(_MODULES[name]), name)
+    raise AttributeError(f"module 'net' has no attribute {name!r}")
+
 
 __all__ = [
     "ACTIVE_THRESHOLD",
+    "ARCHITECTURES",
     "CheckpointError",
     "ConfigError",
     "GroundedNet",
     "LevelResult",
+    "Network",
+    "RecurrentNet",
     "TrainingConfig",
     "TrainingRun",
     "load_checkpoint",

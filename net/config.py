@@ -12,9 +12,9 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from groundwork.yamlmodel import to_python, validate_model
 from groundwork.yamlread import Kind, Problem, YamlError, read, shape
@@ -36,6 +36,11 @@ class TrainingConfig(BaseModel):
 
     model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
+    model: str = Field(
+        "mlp",
+        description="the architecture: 'mlp' (the 2011 network, a set of primitives per word) "
+        "or 'recurrent' (a Jordan network, a sequence of primitives per word)",
+    )
     hidden: int = Field(8, ge=1, description="hidden sigmoid units")
     slope: float = Field(1.0, gt=0, description="slope (lambda) of every sigmoid")
     init_range: float = Field(
@@ -80,9 +85,44 @@ class TrainingConfig(BaseModel):
         description="readout: an output unit above this is an active primitive (0.25 counts a "
         "half-on unit, what 'steps' makes of a unit one of two description words has, as on)",
     )
+    memory: float = Field(
+        0.5,
+        ge=0,
+        lt=1,
+        description="how much of what they held the recurrent network's state units keep at "
+        "each step (s_t = memory s_(t-1) + the last primitive, Jordan 1986)",
+    )
+    max_length: int = Field(
+        16,
+        ge=1,
+        description="the longest sequence of primitives a word may have (recurrent model)",
+    )
     record_every: int = Field(
         100, ge=1, description="iterations between two points of the RMSE curves"
     )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _architecture_defaults(cls, data: Any) -> Any:
+        """An architecture's own defaults (``Architecture.defaults``) for the settings not given:
+        ``TrainingConfig(model="recurrent").hidden`` is the recurrent network's 16."""
+        if not isinstance(data, dict) or data.get("model", "mlp") == "mlp":
+            return data
+        from net.architecture import ARCHITECTURES
+
+        if data["model"] not in ARCHITECTURES:
+            return data  # the field's validator says so
+        return ARCHITECTURES.load(data["model"]).defaults | data
+
+    @field_validator("model")
+    @classmethod
+    def _registered(cls, name: str) -> str:
+        from net.architecture import ARCHITECTURES
+
+        if name not in ARCHITECTURES:
+            known = ", ".join(ARCHITECTURES.names())
+            raise ValueError(f"unknown architecture {name!r}; known: {known}")
+        return name
 
 
 def load_config(

@@ -1,9 +1,5 @@
-"""The training engine: one network per seed, all trained together by the compiled update rule.
-
-Each seed gets its own random streams (``numpy.random.SeedSequence(seed).spawn(2)``): one for
-the initial weights, one for the order of presentation. Nothing a network draws or computes
-depends on the other networks of the batch.
-"""
+"""The 2011 network's training engine: one network per seed, all trained together by the
+compiled update rule (``net.kernel``)."""
 
 from __future__ import annotations
 
@@ -12,11 +8,11 @@ from collections.abc import Sequence
 import numpy as np
 
 from net import kernel
+from net.architecture import ACTIVE_THRESHOLD, END, Batch, Patterns, Probes
 from net.config import TrainingConfig
-from net.presentation import Sweeps
 
 
-class Networks:
+class Networks(Batch):
     """The paper's network once per seed: localist input, a sigmoid hidden layer, sigmoid outputs.
 
     >>> nets = Networks([0, 1], n_inputs=3, n_outputs=2, config=TrainingConfig(hidden=4))
@@ -27,24 +23,15 @@ class Networks:
     """
 
     def __init__(
-        self,
-        seeds: Sequence[int],
-        n_inputs: int,
-        n_outputs: int,
-        config: TrainingConfig,
-        steps: int | None = None,
+        self, seeds: Sequence[int], n_inputs: int, n_outputs: int, config: TrainingConfig
     ) -> None:
-        """``steps``: the most presentations a level will take (``config.iterations`` if None)."""
-        self.seeds = tuple(seeds)
-        self.config = config
+        super().__init__(seeds, config)
         n, h, r = len(self.seeds), config.hidden, config.init_range
-        streams = [np.random.SeedSequence(seed).spawn(2) for seed in self.seeds]
         hidden_weight = np.empty((n, n_inputs, h))
         hidden_bias = np.empty((n, h))
         output_weight = np.empty((n, h, n_outputs))
         output_bias = np.empty((n, n_outputs))
-        for k, (init, _) in enumerate(streams):
-            rng = np.random.default_rng(init)
+        for k, rng in enumerate(self.inits):
             # Drawn in torch's layout (out_features, in_features), stored transposed.
             hidden_weight[k] = rng.uniform(-r, r, (h, n_inputs)).T
             hidden_bias[k] = rng.uniform(-r, r, h)
@@ -53,8 +40,6 @@ class Networks:
         if not config.bias:  # drawn all the same, so the weights do not depend on the option
             hidden_bias[:] = 0.0
             output_bias[:] = 0.0
-        self.orders = [np.random.default_rng(order) for _, order in streams]
-        """Each network's generator for the order of presentation."""
         self.state: kernel.State = (
             hidden_weight,
             np.zeros_like(hidden_weight),
@@ -68,12 +53,7 @@ class Networks:
         )
         self.clock = 0
         """Steps taken since the momentum last started from rest."""
-        self._decay, self._reach = kernel.momentum_tables(
-            config.momentum, config.iterations if steps is None else steps
-        )
-
-    def __len__(self) -> int:
-        return len(self.seeds)
+        self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
 
     def restart(self) -> None:
         """Let the momentum start from rest, as at the beginning of a level."""
@@ -85,24 +65,25 @@ class Networks:
 
     def train(
         self,
-        inputs: np.ndarray,
-        targets: np.ndarray,
+        patterns: Patterns,
         order: np.ndarray,
-        probes: kernel.Probes | None = None,
+        probes: Probes | None = None,
         curves: np.ndarray | None = None,
     ) -> None:
-        """Present ``order[n, j]`` (an index into ``inputs`` and ``targets[n]``) to network n at
-        step j, learning after every pattern; probe the RMSE into ``curves`` on the way."""
         steps = order.shape[1]
-        assert self.clock + steps < len(self._decay), "a level is at most the steps given"
+        self._decay, self._reach = kernel.grown(
+            self._tables, self.config.momentum, self.clock + steps
+        )
         if probes is None or curves is None:
-            probes = _NO_PROBES
+            probed = _NO_PROBES
             curves = np.empty((len(self), 0, 1))
+        else:
+            probed = _kernel_probes(probes)
         cfg = self.config
         kernel.train(
             self.state,
-            np.ascontiguousarray(inputs, dtype=np.int64),
-            np.ascontiguousarray(targets, dtype=np.float64),
+            np.ascontiguousarray(patterns.inputs, dtype=np.int64),
+            np.ascontiguousarray(patterns.targets, dtype=np.float64),
             np.ascontiguousarray(order, dtype=np.int64),
             self.clock,
             cfg.learning_rate,
@@ -110,14 +91,13 @@ class Networks:
             cfg.slope,
             cfg.bias,
             *self._tables,
-            probes,
+            probed,
             curves,
         )
         self.clock += steps
 
-    def probe(self, probes: kernel.Probes) -> np.ndarray:
-        """The RMSE of each group of probe patterns, shape (networks, groups)."""
-        words, targets, groups, counts, _ = probes
+    def probe(self, probes: Probes) -> np.ndarray:
+        words, targets, groups, counts, _ = _kernel_probes(probes)
         out = np.empty((len(self), len(counts)))
         kernel.probe(
             self.state,
@@ -143,6 +123,13 @@ class Networks:
             self.state, self.clock, cfg.learning_rate, cfg.slope, self._reach, words, out
         )
         return out
+
+    def outputs(self, units: np.ndarray) -> np.ndarray:
+        return self.activations(units)
+
+    def generate(self, units: np.ndarray) -> np.ndarray:
+        """The outputs above the readout threshold, in output order (what the robot runs)."""
+        return active_in_order(self.activations(units), self.config.threshold)
 
     def weights(self) -> dict[str, np.ndarray]:
         """The current weights in torch's layout (``GroundedNet``'s state dict), one per seed."""
@@ -173,10 +160,6 @@ class Networks:
             "output.bias": self.state[8].copy(),
         }
 
-    def sweeps(self, n_patterns: int) -> Sweeps:
-        """A new order of presentation over ``n_patterns`` patterns, from each seed's stream."""
-        return Sweeps(self.config.presentation, self.orders, n_patterns)
-
     @property
     def _tables(self) -> tuple[np.ndarray, np.ndarray]:
         return self._decay, self._reach
@@ -189,3 +172,29 @@ _NO_PROBES: kernel.Probes = (
     np.ones(0),
     1 << 62,
 )
+
+
+def active_in_order(outputs: np.ndarray, threshold: float = ACTIVE_THRESHOLD) -> np.ndarray:
+    """(..., units) activations to the indices of those above ``threshold``, in order, padded
+    with ``END``.
+
+    >>> active_in_order(np.array([[0.9, 0.1, 0.7], [0.2, 0.3, 0.1]])).tolist()
+    [[0, 2], [-1, -1]]
+    """
+    n_units = outputs.shape[-1]
+    active = outputs > threshold
+    ordered = np.sort(np.where(active, np.arange(n_units), n_units), axis=-1)
+    width = max(int(active.sum(axis=-1).max(initial=0)), 1)
+    ordered = ordered[..., :width]
+    return np.where(ordered == n_units, END, ordered)
+
+
+def _kernel_probes(probes: Probes) -> kernel.Probes:
+    counts = np.bincount(probes.groups, minlength=probes.n_groups).astype(np.float64)
+    return (
+        np.ascontiguousarray(probes.patterns.inputs, dtype=np.int64),
+        np.ascontiguousarray(probes.patterns.targets, dtype=np.float64),
+        np.ascontiguousarray(probes.groups, dtype=np.int64),
+        counts,
+        probes.every,
+    )

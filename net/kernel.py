@@ -255,14 +255,25 @@ def catch_up(state: State, clock: int, lr: float, decay: Array, reach: Array) ->
 def momentum_tables(momentum: float, steps: int) -> tuple[np.ndarray, np.ndarray]:
     """``decay[k]`` = m^k and ``reach[k]`` = m + m^2 + ... + m^k for k = 0 … steps.
 
-    Powers below the smallest normal float are set to 0: a velocity that small is gone, and
-    subnormal numbers would slow every step that touches them.
+    Both are running products and sums, so an entry does not depend on how long the table is
+    (``grown`` extends one without changing what it holds). Powers below the smallest normal
+    float are set to 0: a velocity that small is gone, and subnormal numbers would slow every
+    step that touches them.
 
     >>> decay, reach = momentum_tables(0.5, 3)
     >>> decay.tolist(), reach.tolist()
     ([1.0, 0.5, 0.25, 0.125], [0.0, 0.5, 0.75, 0.875])
     """
-    decay = np.float64(momentum) ** np.arange(steps + 1, dtype=np.float64)
+    decay = np.concatenate(([1.0], np.cumprod(np.full(steps, np.float64(momentum)))))
     decay[decay < np.finfo(np.float64).tiny] = 0.0
     reach = np.concatenate(([0.0], np.cumsum(decay[1:])))
     return decay, reach
+
+
+def grown(
+    tables: tuple[np.ndarray, np.ndarray], momentum: float, steps: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """``tables`` if they reach ``steps``, else tables twice as long (the same entries)."""
+    if steps < len(tables[0]):
+        return tables
+    return momentum_tables(momentum, 2 * steps)

@@ -11,10 +11,6 @@ from groundwork.suggest import closest
 from kb.errors import UnknownWordError
 from net.config import TrainingConfig
 
-ACTIVE_THRESHOLD = 0.5
-"""By default (``TrainingConfig.threshold``), an output unit above this is a primitive the word
-means (and the robot runs)."""
-
 
 class GroundedNet(nn.Module):
     """The paper's network (Fig. 1): a localist input unit per word, in declaration order, one
@@ -82,6 +78,15 @@ class GroundedNet(nn.Module):
         """The activation of every output unit for ``word``, primitives in output order."""
         values = self(self.encode([word]))[0].tolist()
         return dict(zip(self.primitives, values, strict=True))
+
+    def generate(self, word: str) -> tuple[str, ...]:
+        """What the robot runs for ``word``: its active primitives, in output order (the 2011
+        network has no order of its own)."""
+        return self.active_primitives(word)
+
+    def steps(self, word: str) -> list[dict[str, float]]:
+        """The outputs for ``word``: one step, all primitives at once."""
+        return [self.activate(word)]
 
     def active_primitives(self, word: str) -> tuple[str, ...]:
         """The primitives whose output is above the readout threshold (``config.threshold``), in

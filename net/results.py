@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import torch
 
 from kb.knowledge import Level
 from kb.model import Lexicon
+from net.architecture import architecture
 from net.config import TrainingConfig
-from net.model import GroundedNet
+
+if TYPE_CHECKING:
+    from torch import nn
 
 
 @dataclass(frozen=True)
@@ -32,19 +35,28 @@ class LevelResult:
     """(seeds, levels so far): RMSE of every level up to this one at the end of this stage;
     the last column is this level's final RMSE."""
     exact: tuple[np.ndarray, ...]
-    """For every level up to this one, (seeds, its words): whether the outputs above 0.5 at the
-    end of this stage are exactly the primitives of the word's symbolic expansion."""
+    """For every level up to this one, (seeds, its words): whether what the network produces
+    for the word at the end of this stage (``Batch.generate``) has exactly the primitives of
+    the word's symbolic expansion (exact-set fidelity)."""
+    exact_sequence: tuple[np.ndarray, ...]
+    """As ``exact``, for the sequence: the same primitives in the same order, repeats included
+    (exact-sequence fidelity; the 2011 network's sequence is its active outputs in output
+    order)."""
     target_exact: np.ndarray
-    """(seeds, words): whether the target each word was trained on had exactly its expansion's
-    primitives above the readout threshold (always so for BG; grounding transfer can blur it)."""
+    """(seeds, words): whether the target each word was trained on stood for exactly its
+    expansion's primitives (always so for BG; grounding transfer can blur it)."""
+    target_exact_sequence: np.ndarray
+    """(seeds, words): as ``target_exact``, for the sequence."""
     targets: np.ndarray
-    """(seeds, words, primitives): each word's target (with ``combine: steps``, the mean of its
-    steps' targets)."""
+    """(seeds, words, ...): each word's target in the architecture's shape: (primitives,) for
+    the 2011 network (with ``combine: steps``, the mean of its steps' targets), (steps,
+    primitives + END) for the recurrent one."""
     outputs: np.ndarray
-    """(seeds, words, primitives): this level's words' outputs at the end of its stage."""
+    """(seeds, words, ...): this level's words' outputs at the end of its stage, shaped as
+    ``targets``."""
     hidden: np.ndarray
     """(seeds, every word of the lexicon, hidden units): each input word's hidden code at the
-    end of this stage (its hidden activations)."""
+    end of this stage (its hidden activations; the recurrent network's at its first step)."""
 
     @property
     def name(self) -> str:
@@ -59,6 +71,12 @@ class LevelResult:
     def fidelity(self) -> np.ndarray:
         """(seeds, levels so far): the fraction of each level's words grounded exactly."""
         return np.stack([exact.mean(axis=1) for exact in self.exact], axis=1)
+
+    @property
+    def sequence_fidelity(self) -> np.ndarray:
+        """(seeds, levels so far): the fraction of each level's words produced in exactly their
+        expansion's sequence."""
+        return np.stack([exact.mean(axis=1) for exact in self.exact_sequence], axis=1)
 
     def rmse_at(self, iteration: int) -> np.ndarray | None:
         """(seeds,): this level's RMSE at ``iteration`` of its stage, if it was sampled there."""
@@ -80,7 +98,7 @@ class TrainingRun:
     """The output units."""
     levels: tuple[LevelResult, ...]
     weights: dict[str, np.ndarray]
-    """``GroundedNet`` state dicts, stacked: each tensor has the seeds along its first axis."""
+    """The architecture's state dicts, stacked: each array has the seeds along its first axis."""
 
     def position(self, seed: int) -> int:
         """Where ``seed`` is along the first axis of every array."""
@@ -88,10 +106,13 @@ class TrainingRun:
             raise KeyError(f"seed {seed} is not in this run (seeds {list(self.seeds)})")
         return self.seeds.index(seed)
 
-    def network(self, seed: int) -> GroundedNet:
-        """The trained network of ``seed``."""
+    def network(self, seed: int) -> nn.Module:
+        """The trained network of ``seed``: a torch module of ``config.model``'s architecture
+        (``GroundedNet`` for the 2011 network, ``RecurrentNet`` for the recurrent one)."""
+        import torch
+
         k = self.position(seed)
-        net = GroundedNet(
+        net = architecture(self.config.model).module(
             self.words,
             self.primitives,
             self.config,

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 import torch
 
+from net.architecture import Patterns
 from net.config import TrainingConfig
 from net.engine import Networks
 from net.model import GroundedNet
@@ -43,7 +44,7 @@ def test_every_update_equals_autograd_and_sgd_with_momentum(config, n_inputs, or
     twins = [_torch_twin(nets, k, n_inputs, n_outputs, config) for k in range(2)]
     eye = torch.eye(n_inputs, dtype=torch.float64)
     for step in range(100):
-        nets.train(inputs, targets, order[:, step : step + 1])
+        nets.train(Patterns(inputs, targets), order[:, step : step + 1])
         weights, velocities = nets.weights(), nets.velocities()
         for k, (twin, sgd) in enumerate(twins):
             pattern = order[k, step]
@@ -62,7 +63,8 @@ def test_the_engine_forward_pass_is_the_module_forward_pass():
     config = TrainingConfig(iterations=500, slope=1.3)
     nets = Networks([5], 9, 4, config)
     rng = np.random.default_rng(1)
-    nets.train(np.arange(9), rng.random((1, 9, 4)), rng.integers(0, 9, (1, 500)))
+    patterns = Patterns(np.arange(9), rng.random((1, 9, 4)))
+    nets.train(patterns, rng.integers(0, 9, (1, 500)))
     twin, _ = _torch_twin(nets, 0, 9, 4, config)
     with torch.no_grad():
         expected = twin(torch.eye(9, dtype=torch.float64)).numpy()

@@ -1,0 +1,71 @@
+"""Judging what a network produces against ``kb expand``: the same set of primitives (exact-set
+fidelity), and the same sequence, repeats included (exact-sequence fidelity)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from kb.knowledge import KnowledgeBase
+from net.architecture import END
+from net.transfer import expected_primitives
+
+
+def sequence_lengths(base: KnowledgeBase) -> dict[str, int]:
+    """How many primitives each word's expansion has, repeats included, counted bottom-up
+    without building a sequence (exact for any depth: Python integers do not overflow).
+
+    >>> import kb
+    >>> sequence_lengths(kb.load())["ACCEPT"]
+    4
+    """
+    lengths: dict[str, int] = {}
+    for level in base.levels:
+        for name in level.words:
+            word = base[name]
+            lengths[name] = 1 if word.is_primitive else sum(lengths[d] for d in word.description)
+    return lengths
+
+
+def expected_sequences(base: KnowledgeBase, words: Sequence[str], width: int) -> np.ndarray:
+    """(words, width): each word's expansion as output indices, padded with ``END``; a word whose
+    expansion is longer than ``width`` gets a row no output of that width can equal."""
+    outputs = {word.name: i for i, word in enumerate(base.primitives)}
+    lengths = sequence_lengths(base)
+    expected = np.full((len(words), width + 1), END, dtype=np.int64)
+    for row, word in enumerate(words):
+        if lengths[word] > width:
+            expected[row, width] = 0  # beyond any output: never equal
+            continue
+        sequence = [outputs[name] for name in base.expand(word).sequence]
+        expected[row, : len(sequence)] = sequence
+    return expected
+
+
+def exact_sequences(base: KnowledgeBase, words: Sequence[str], produced: np.ndarray) -> np.ndarray:
+    """(networks, words): whether each produced sequence (networks, words, steps) is exactly
+    the word's expansion."""
+    width = produced.shape[-1]
+    expected = expected_sequences(base, words, width)
+    padded = np.pad(produced, [(0, 0), (0, 0), (0, 1)], constant_values=END)
+    return (padded == expected[None]).all(axis=2)
+
+
+def exact_sets(base: KnowledgeBase, words: Sequence[str], produced: np.ndarray) -> np.ndarray:
+    """(networks, words): whether each produced sequence has exactly the primitives of the
+    word's expansion (order and repeats aside)."""
+    expected = expected_primitives(base, words)
+    return (as_sets(produced, expected.shape[1]) == expected[None]).all(axis=2)
+
+
+def as_sets(produced: np.ndarray, n_primitives: int) -> np.ndarray:
+    """(..., steps) sequences of output indices to (..., primitives) membership.
+
+    >>> as_sets(np.array([[2, 0, 2, -1]]), 3).tolist()
+    [[True, False, True]]
+    """
+    member = np.zeros((*produced.shape[:-1], n_primitives + 1), dtype=bool)
+    index = np.where(produced == END, n_primitives, produced)
+    np.put_along_axis(member, index, True, axis=-1)
+    return member[..., :n_primitives]

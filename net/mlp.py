@@ -1,0 +1,61 @@
+"""The 2011 network (Stramandinoli, Cangelosi & Marocco, IJCNN 2011) as an architecture: a set of
+primitives per word, all output at once.
+
+The engine is ``net.engine.Networks`` (the compiled update rule of ``net.kernel``), the module
+users hold is ``net.model.GroundedNet``; grounding transfer combines the outputs of a
+description's words (``net.transfer``, ``config.combine``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+from kb.knowledge import KnowledgeBase, Level
+from net.architecture import Architecture, Batch, LevelTargets, Patterns
+from net.config import TrainingConfig
+from net.engine import Networks, active_in_order
+from net.transfer import level_patterns
+
+if TYPE_CHECKING:
+    from net.model import GroundedNet
+
+
+class MLP(Architecture):
+    """Localist input, one sigmoid hidden layer, a sigmoid output unit per primitive."""
+
+    name = "mlp"
+    version = 1
+
+    def check(self, base: KnowledgeBase, config: TrainingConfig) -> None:
+        """Any lexicon fits: the outputs are a set, however long the expansions are."""
+
+    def initialise(
+        self, seeds: Sequence[int], base: KnowledgeBase, config: TrainingConfig
+    ) -> Networks:
+        return Networks(seeds, len(base.names), len(base.primitives), config)
+
+    def patterns(self, base: KnowledgeBase, level: Level, batch: Batch) -> LevelTargets:
+        assert isinstance(batch, Networks)
+        config = batch.config
+        activate = None if level.index == 0 else batch.activations
+        made = level_patterns(base, level.words, activate, config.combine, len(batch))
+        return LevelTargets(
+            Patterns(made.inputs, made.targets),
+            made.words,
+            made.combined,
+            active_in_order(made.combined, config.threshold),
+        )
+
+    def module(
+        self,
+        words: Sequence[str],
+        primitives: Sequence[str],
+        config: TrainingConfig,
+        *,
+        seed: int | None = None,
+        lexicon_hash: str | None = None,
+    ) -> GroundedNet:
+        from net.model import GroundedNet
+
+        return GroundedNet(words, primitives, config, seed=seed, lexicon_hash=lexicon_hash)

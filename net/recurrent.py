@@ -1,0 +1,360 @@
+"""The recurrent grounding network (after Stramandinoli, Marocco & Cangelosi, Neural Networks 32,
+2012) as an architecture: a *sequence* of primitives per word, one per step, closed by END.
+
+A Jordan network (``net.recurrent_kernel``): the word's localist input is held over the steps,
+the hidden layer also sees state units holding the primitives produced so far (the latest most
+strongly), and step k's outputs name the k-th primitive of the word (the highest output unit;
+END closes the sequence). In training the state units are fed the target sequence (teacher
+forcing); running on its own, the network feeds them its own outputs.
+
+Grounding transfer for sequences: a higher-order word's target is the network's own outputs
+for its description words (learning off), each up to the step that closes it, joined in the
+description's order, and closed by the last one's END step: GIVE's target is what the network
+outputs for GRASP, then PUSH, then RELEASE, then RELEASE's END. Never ``kb expand``, which only
+judges the result.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, ClassVar
+
+import numpy as np
+
+from kb.knowledge import KnowledgeBase, Level
+from net import kernel, recurrent_kernel
+from net.architecture import END, Architecture, Batch, LevelTargets, Patterns, Probes
+from net.config import TrainingConfig
+from net.errors import ConfigError
+from net.fidelity import sequence_lengths
+
+if TYPE_CHECKING:
+    from net.recurrent_model import RecurrentNet
+
+
+class Recurrent(Architecture):
+    """A Jordan network of sigmoid units, one output per primitive and an END unit."""
+
+    name = "recurrent"
+    version = 1
+    defaults: ClassVar[dict[str, object]] = {"hidden": 16, "learning_rate": 0.1, "rehearse": True}
+    """Measured over seeds 0-7 of the paper's lexicon (docs/network.md): with the 2011
+    network's 8 hidden units, learning rate 0.2 and no rehearsal, every earlier level is
+    forgotten; with these, 98 % of the words' sequences are exact at the end."""
+
+    def check(self, base: KnowledgeBase, config: TrainingConfig) -> None:
+        """A word whose expansion is longer than ``config.max_length`` cannot be produced, and
+        a description's sequences are joined, never combined."""
+        if config.combine != "max":
+            raise ConfigError(
+                "settings",
+                f"combine: {config.combine!r} is a reading of the 2011 network; the recurrent "
+                "network joins the sequences of a description's words in order",
+                "leave combine at its default with model 'recurrent'",
+            )
+        lengths = sequence_lengths(base)
+        word = max(lengths, key=lengths.__getitem__, default=None)
+        if word is not None and lengths[word] > config.max_length:
+            raise ConfigError(
+                "settings",
+                f"max_length: the expansion of {word} is {lengths[word]} primitives long, "
+                f"more than the maximum sequence length {config.max_length}",
+                f"raise max_length to at least {lengths[word]}",
+            )
+
+    def initialise(
+        self, seeds: Sequence[int], base: KnowledgeBase, config: TrainingConfig
+    ) -> Sequences:
+        steps = max(sequence_lengths(base).values(), default=0) + 1
+        return Sequences(seeds, len(base.names), len(base.primitives), steps, config)
+
+    def patterns(self, base: KnowledgeBase, level: Level, batch: Batch) -> LevelTargets:
+        assert isinstance(batch, Sequences)
+        units = np.array([base.index(word) for word in level.words], dtype=np.int64)
+        if level.index == 0:
+            outputs = [word.name for word in base.primitives]
+            codes = np.array([[outputs.index(word)] for word in level.words], dtype=np.int64)
+            targets, lengths = direct_sequences(codes, batch.n_outputs, batch.steps)
+            targets = np.broadcast_to(targets, (len(batch), *targets.shape))
+            lengths = np.broadcast_to(lengths, (len(batch), len(lengths)))
+        else:
+            described = [[base.index(used) for used in base[w].description] for w in level.words]
+            targets, lengths = joined_sequences(described, batch.outputs, batch.steps)
+        targets = np.ascontiguousarray(targets)
+        lengths = np.ascontiguousarray(lengths)
+        reads = read(targets, lengths)
+        return LevelTargets(Patterns(units, targets, lengths), units, targets, reads)
+
+    def module(
+        self,
+        words: Sequence[str],
+        primitives: Sequence[str],
+        config: TrainingConfig,
+        *,
+        seed: int | None = None,
+        lexicon_hash: str | None = None,
+    ) -> RecurrentNet:
+        from net.recurrent_model import RecurrentNet
+
+        return RecurrentNet(words, primitives, config, seed=seed, lexicon_hash=lexicon_hash)
+
+
+class Sequences(Batch):
+    """The recurrent network once per seed.
+
+    >>> nets = Sequences([0, 1], n_inputs=3, n_primitives=2, steps=4, config=TrainingConfig())
+    >>> nets.outputs(np.array([0, 2])).shape  # (seeds, words, steps, primitives + END)
+    (2, 2, 4, 3)
+    >>> sorted(nets.weights())
+    ['input.bias', 'input.weight', 'output.bias', 'output.weight', 'state.weight']
+    """
+
+    def __init__(
+        self,
+        seeds: Sequence[int],
+        n_inputs: int,
+        n_primitives: int,
+        steps: int,
+        config: TrainingConfig,
+    ) -> None:
+        super().__init__(seeds, config)
+        n, h, o, r = len(self.seeds), config.hidden, n_primitives + 1, config.init_range
+        self.n_outputs = o
+        self.steps = steps
+        """The longest sequence a network produces here, END included."""
+        shapes = {"input": (n, n_inputs, h), "bias": (n, h), "state": (n, o, h)}
+        shapes |= {"output": (n, h, o), "output_bias": (n, o)}
+        arrays = {name: np.empty(shape) for name, shape in shapes.items()}
+        for k, rng in enumerate(self.inits):
+            # Drawn in torch's layout (out_features, in_features), stored transposed.
+            arrays["input"][k] = rng.uniform(-r, r, (h, n_inputs)).T
+            arrays["bias"][k] = rng.uniform(-r, r, h)
+            arrays["state"][k] = rng.uniform(-r, r, (h, o)).T
+            arrays["output"][k] = rng.uniform(-r, r, (o, h)).T
+            arrays["output_bias"][k] = rng.uniform(-r, r, o)
+        if not config.bias:  # drawn all the same, so the weights do not depend on the option
+            arrays["bias"][:] = 0.0
+            arrays["output_bias"][:] = 0.0
+        zeros = np.zeros_like
+        self.state: recurrent_kernel.State = (
+            arrays["input"],
+            zeros(arrays["input"]),
+            np.zeros((n, n_inputs), dtype=np.int64),
+            arrays["bias"],
+            zeros(arrays["bias"]),
+            arrays["state"],
+            zeros(arrays["state"]),
+            arrays["output"],
+            zeros(arrays["output"]),
+            arrays["output_bias"],
+            zeros(arrays["output_bias"]),
+        )
+        self.clock = 0
+        self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
+
+    def restart(self) -> None:
+        kernel.catch_up(self.state[:3], self.clock, self.config.learning_rate, *self._tables)
+        for velocity in (self.state[k] for k in (1, 4, 6, 8, 10)):
+            velocity[:] = 0.0
+        self.state[2][:] = 0
+        self.clock = 0
+
+    def train(
+        self,
+        patterns: Patterns,
+        order: np.ndarray,
+        probes: Probes | None = None,
+        curves: np.ndarray | None = None,
+    ) -> None:
+        steps = order.shape[1]
+        self._decay, self._reach = kernel.grown(
+            self._tables, self.config.momentum, self.clock + steps
+        )
+        assert patterns.lengths is not None
+        if probes is None or curves is None:
+            probed = self._kernel_probes(None)
+            curves = np.empty((len(self), 0, 1))
+        else:
+            probed = self._kernel_probes(probes)
+        cfg = self.config
+        recurrent_kernel.train(
+            self.state,
+            np.ascontiguousarray(patterns.inputs, dtype=np.int64),
+            np.ascontiguousarray(patterns.targets, dtype=np.float64),
+            np.ascontiguousarray(patterns.lengths, dtype=np.int64),
+            np.ascontiguousarray(order, dtype=np.int64),
+            self.clock,
+            cfg.learning_rate,
+            cfg.momentum,
+            cfg.slope,
+            cfg.memory,
+            cfg.bias,
+            *self._tables,
+            probed,
+            curves,
+        )
+        self.clock += steps
+
+    def probe(self, probes: Probes) -> np.ndarray:
+        out = np.empty((len(self), probes.n_groups))
+        cfg = self.config
+        recurrent_kernel.probe(
+            self.state,
+            self.clock,
+            cfg.learning_rate,
+            cfg.slope,
+            cfg.memory,
+            self._reach,
+            self._kernel_probes(probes),
+            out,
+        )
+        return out
+
+    def outputs(self, units: np.ndarray) -> np.ndarray:
+        """Every network's outputs at every step for the input units, learning off: shape
+        (networks, units, steps, primitives + END)."""
+        units = np.ascontiguousarray(units, dtype=np.int64)
+        out = np.empty((len(self), len(units), self.steps, self.n_outputs))
+        cfg = self.config
+        recurrent_kernel.outputs(
+            self.state,
+            self.clock,
+            cfg.learning_rate,
+            cfg.slope,
+            cfg.memory,
+            self._reach,
+            units,
+            out,
+        )
+        return out
+
+    def generate(self, units: np.ndarray) -> np.ndarray:
+        outputs = self.outputs(units)
+        return read(outputs, np.full(outputs.shape[:2], self.steps))
+
+    def hidden_codes(self) -> np.ndarray:
+        weights = self.weights()
+        inputs = weights["input.weight"].transpose(0, 2, 1) + weights["input.bias"][:, None]
+        return 1.0 / (1.0 + np.exp(-self.config.slope * inputs))
+
+    def weights(self) -> dict[str, np.ndarray]:
+        """The current weights in torch's layout (``RecurrentNet``'s state dict), one per seed."""
+        step = self.config.learning_rate * self._reach[self.clock - self.state[2]]
+        inputs = self.state[0] - step[..., None] * self.state[1]
+        return {
+            "input.weight": inputs.transpose(0, 2, 1).copy(),
+            "input.bias": self.state[3].copy(),
+            "state.weight": self.state[5].transpose(0, 2, 1).copy(),
+            "output.weight": self.state[7].transpose(0, 2, 1).copy(),
+            "output.bias": self.state[9].copy(),
+        }
+
+    def velocities(self) -> dict[str, np.ndarray]:
+        """The current momentum buffers, laid out as ``weights``."""
+        inputs = self._decay[self.clock - self.state[2]][..., None] * self.state[1]
+        return {
+            "input.weight": inputs.transpose(0, 2, 1).copy(),
+            "input.bias": self.state[4].copy(),
+            "state.weight": self.state[6].transpose(0, 2, 1).copy(),
+            "output.weight": self.state[8].transpose(0, 2, 1).copy(),
+            "output.bias": self.state[10].copy(),
+        }
+
+    def _kernel_probes(self, probes: Probes | None) -> recurrent_kernel.Probes:
+        if probes is None:
+            empty = np.zeros(0, dtype=np.int64)
+            return (
+                empty,
+                np.zeros((len(self), 0, self.steps, self.n_outputs)),
+                np.zeros((len(self), 0), dtype=np.int64),
+                empty,
+                0,
+                1 << 62,
+            )
+        patterns = probes.patterns
+        assert patterns.lengths is not None
+        return (
+            np.ascontiguousarray(patterns.inputs, dtype=np.int64),
+            np.ascontiguousarray(patterns.targets, dtype=np.float64),
+            np.ascontiguousarray(patterns.lengths, dtype=np.int64),
+            np.ascontiguousarray(probes.groups, dtype=np.int64),
+            probes.n_groups,
+            probes.every,
+        )
+
+    @property
+    def _tables(self) -> tuple[np.ndarray, np.ndarray]:
+        return self._decay, self._reach
+
+
+def read(outputs: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """The primitive sequence outputs (..., steps, primitives + END) stand for: the highest
+    unit at each step, up to the first step where it is END (or ``lengths`` steps), padded
+    with ``END``; shape (..., steps).
+
+    >>> steps = np.array([[[0.9, 0.1, 0.0], [0.2, 0.7, 0.1], [0.1, 0.0, 0.8], [0.9, 0.0, 0.0]]])
+    >>> read(steps, np.array([4])).tolist()  # primitives 0 and 1, then END
+    [[0, 1, -1, -1]]
+    """
+    end = outputs.shape[-1] - 1
+    codes = outputs.argmax(axis=-1)
+    step = np.arange(outputs.shape[-2])
+    closed = np.cumsum(codes == end, axis=-1) > 0
+    beyond = step >= np.asarray(lengths)[..., None]
+    return np.where(closed | beyond, END, codes)
+
+
+def direct_sequences(
+    codes: np.ndarray, n_outputs: int, steps: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Targets (words, steps, outputs) and lengths (words,) of known sequences: each code's unit
+    at its step, then END.
+
+    >>> targets, lengths = direct_sequences(np.array([[1]]), 3, 3)
+    >>> targets[0].tolist(), lengths.tolist()
+    ([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]], [2])
+    """
+    targets = np.zeros((len(codes), steps, n_outputs))
+    lengths = np.empty(len(codes), dtype=np.int64)
+    for row, sequence in enumerate(codes):
+        for t, code in enumerate(sequence):
+            targets[row, t, code] = 1.0
+        targets[row, len(sequence), n_outputs - 1] = 1.0
+        lengths[row] = len(sequence) + 1
+    return targets, lengths
+
+
+def joined_sequences(
+    described: Sequence[Sequence[int]],
+    outputs_of: Callable[[np.ndarray], np.ndarray],
+    steps: int,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Grounding transfer for sequences: targets (networks, words, steps, outputs) and lengths
+    (networks, words), from the networks' own outputs for each description's words joined in
+    order (``outputs_of`` maps input units to ``Sequences.outputs``).
+
+    A description word's part is its outputs up to the step where it produces END; the last
+    part keeps its END step, which closes the target. A word none of whose steps is END
+    contributes every step and the target is closed by an exact END; a target longer than
+    ``steps`` is cut there (and so produces no END, which fidelity shows).
+    """
+    units = sorted({unit for description in described for unit in description})
+    stored = outputs_of(np.array(units, dtype=np.int64))  # (networks, units, steps, outputs)
+    column = {unit: i for i, unit in enumerate(units)}
+    n_nets, _, own_steps, n_outputs = stored.shape
+    parts = read(stored, np.full(stored.shape[:2], own_steps)) != END
+    produced = parts.sum(axis=2)  # (networks, units): steps before END
+    targets = np.zeros((n_nets, len(described), steps, n_outputs))
+    lengths = np.empty((n_nets, len(described)), dtype=np.int64)
+    closing = np.zeros(n_outputs)
+    closing[-1] = 1.0
+    for n in range(n_nets):
+        for row, description in enumerate(described):
+            pieces = [stored[n, column[u], : produced[n, column[u]]] for u in description]
+            last = column[description[-1]]
+            end = produced[n, last]
+            pieces.append(stored[n, last, end : end + 1] if end < own_steps else closing[None])
+            joined = np.concatenate(pieces)[:steps]
+            targets[n, row, : len(joined)] = joined
+            lengths[n, row] = len(joined)
+    return targets, lengths
