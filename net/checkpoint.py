@@ -1,8 +1,11 @@
 """Checkpoints: a directory with, for each seed, ``seed-K.safetensors`` (the weights) and
-``seed-K.json`` (lexicon hash, unit order, config, seed, per-level results).
+``seed-K.json`` (architecture and its version, lexicon hash, unit order, config, seed,
+per-level results).
 
-Nothing is ever unpickled. Loading checks the lexicon's content hash, so a network is never
-silently used with a lexicon it was not trained on, and verifies the weights before it trusts
+Nothing is ever unpickled, and torch is not needed to write one. Loading checks the
+architecture and its version (a checkpoint of format version 2 or less is the 2011 network's)
+and the lexicon's content hash, so a network is never silently used with weights of another
+layout or a lexicon it was not trained on, and verifies the weights before it trusts
 them: the file is the JSON's sibling of the name it gives, its SHA-256 is the one the JSON
 records (a flipped bit or transposed matrix is caught), its header declares exactly the
 tensors the architecture has (checked before anything is allocated), and every weight is
@@ -18,24 +21,28 @@ import re
 import struct
 from collections.abc import Iterable
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 import numpy as np
-import torch
 from pydantic import BaseModel, ConfigDict, ValidationError
 from safetensors import SafetensorError
 from safetensors.numpy import save as save_arrays
-from safetensors.torch import load as load_tensors
 
 from groundwork import files
+from groundwork.errors import UnknownNameError
 from kb.knowledge import KnowledgeBase
+from net.architecture import ARCHITECTURES, Network, architecture
 from net.config import TrainingConfig
 from net.errors import CheckpointError
-from net.model import GroundedNet
 from net.results import LevelResult, TrainingRun
 
+if TYPE_CHECKING:
+    import torch
+
 FORMAT = "groundwork-net-checkpoint"
-VERSION = 2
+VERSION = 3
+"""3: records the architecture and its version. 2: weights verified (the 2011 network only).
+1: the first (the 2011 network; no longer read, its weights are not verifiable)."""
 _NAME = re.compile(r"^seed-(\d+)\.json$")
 KIND = "checkpoint"
 """What ``groundwork.files`` calls a checkpoint's run directory in its messages."""
@@ -54,6 +61,16 @@ class LexiconRef(BaseModel):
     """The lexicon's files, as given when it was trained."""
 
 
+class Header(BaseModel):
+    """What a checkpoint is, read before the rest so that another layout gets a clear message."""
+
+    model_config = ConfigDict(frozen=True, extra="ignore")
+    format: str
+    version: int
+    architecture: str = "mlp"
+    architecture_version: int = 1
+
+
 class LevelRecord(BaseModel):
     """One level's results for one seed, as written in ``seed-K.json``."""
 
@@ -65,10 +82,15 @@ class LevelRecord(BaseModel):
     """RMSE of every level so far at the end of this stage, against its own targets."""
     fidelity: dict[str, float]
     """Fraction of every level's words whose active outputs are exactly their expansion's."""
+    sequence_fidelity: dict[str, float] | None = None
+    """Fraction of every level's words produced in exactly their expansion's sequence."""
     grounded_exactly: dict[str, bool]
-    """Every word learned so far: active outputs exactly its expansion's, after this stage."""
+    """Every word learned so far: the primitives produced are exactly its expansion's, after
+    this stage."""
+    sequence_exact: dict[str, bool] | None = None
+    """Every word learned so far: the sequence produced is exactly its expansion's."""
     target_exact: dict[str, bool]
-    """This level's words: the target had exactly the expansion's primitives above 0.5."""
+    """This level's words: the target stood for exactly the expansion's primitives."""
     iterations: list[int]
     curves: dict[str, list[float]]
     """RMSE of every level so far, sampled at ``iterations`` of this stage."""
@@ -80,6 +102,8 @@ class CheckpointMeta(BaseModel):
     model_config = _STRICT
     format: str
     version: int
+    architecture: str = "mlp"
+    architecture_version: int = 1
     seed: int
     lexicon: LexiconRef
     inputs: list[str]
@@ -108,6 +132,7 @@ def write_checkpoint(run: TrainingRun, directory: Path) -> list[Path]:
     """Write every seed of ``run`` into ``directory``, the staging directory of a run directory
     (which may hold more: a summary, figures); returns the JSON files written."""
     written = []
+    model = architecture(run.config.model)
     for k, seed in enumerate(run.seeds):
         weights = f"seed-{seed}.safetensors"
         arrays = {name: np.ascontiguousarray(array[k]) for name, array in run.weights.items()}
@@ -122,6 +147,8 @@ def write_checkpoint(run: TrainingRun, directory: Path) -> list[Path]:
             meta = CheckpointMeta(
                 format=FORMAT,
                 version=VERSION,
+                architecture=model.name,
+                architecture_version=model.version,
                 seed=seed,
                 lexicon=LexiconRef(
                     name=run.lexicon.name,
@@ -148,12 +175,16 @@ def write_checkpoint(run: TrainingRun, directory: Path) -> list[Path]:
     return written
 
 
-def load_checkpoint(directory: Path, base: KnowledgeBase, seed: int | None = None) -> GroundedNet:
-    """The network of ``seed`` saved in ``directory`` (the only one there if ``seed`` is None).
+def load_checkpoint(directory: Path, base: KnowledgeBase, seed: int | None = None) -> Network:
+    """The network of ``seed`` saved in ``directory`` (the only one there if ``seed`` is None),
+    as the torch module of its architecture (``GroundedNet``, ``RecurrentNet``, …).
 
     Raises ``CheckpointError`` for a missing or damaged checkpoint, an ambiguous or absent
-    seed, or a checkpoint trained on another lexicon than ``base``.
+    seed, an architecture or version this code does not read, or a checkpoint trained on
+    another lexicon than ``base``.
     """
+    import torch
+
     meta, path = read_meta(directory, seed)
     if meta.lexicon.content_hash != base.content_hash:
         raise CheckpointError(
@@ -167,13 +198,14 @@ def load_checkpoint(directory: Path, base: KnowledgeBase, seed: int | None = Non
     primitives = [word.name for word in base.primitives]
     if meta.inputs != list(base.names) or meta.outputs != primitives:
         _damaged(path, "its input or output units are not the lexicon's")
+    model = architecture(meta.architecture)
     with torch.device("meta"):  # the architecture's shapes, nothing allocated
         shapes = {
             name: tuple(p.shape)
-            for name, p in GroundedNet(base.names, primitives, meta.config).state_dict().items()
+            for name, p in model.module(base.names, primitives, meta.config).state_dict().items()
         }
     tensors = _read_weights(path.with_name(meta.weights), meta, shapes)
-    net = GroundedNet(
+    net = model.module(
         base.names, primitives, meta.config, seed=meta.seed, lexicon_hash=base.content_hash
     )
     net.load_state_dict(tensors)
@@ -184,6 +216,9 @@ def _read_weights(
     path: Path, meta: CheckpointMeta, shapes: dict[str, tuple[int, ...]]
 ) -> dict[str, torch.Tensor]:
     """The tensors of the weights file ``path``, verified against ``meta`` and ``shapes``."""
+    import torch
+    from safetensors.torch import load as load_tensors
+
     expected = 8 + _HEADER_LIMIT + _ITEM_SIZE * sum(math.prod(shape) for shape in shapes.values())
     try:
         size = path.stat().st_size
@@ -280,20 +315,46 @@ def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta,
         )
     path = found[chosen]
     files.check_complete(directory, kind=KIND, verify=[path.name])
+    text = files.read_bytes(path)
     try:
-        meta = CheckpointMeta.model_validate_json(files.read_bytes(path))
+        _check_header(path, Header.model_validate_json(text))
+        meta = CheckpointMeta.model_validate_json(text)
     except ValidationError as error:
         _damaged(path, _first_problem(error))
-    if meta.format != FORMAT or meta.version != VERSION:
-        _damaged(
-            path,
-            f"format {meta.format!r} version {meta.version}, expected {FORMAT!r} version {VERSION}",
-        )
     if meta.seed != chosen:
         _damaged(path, f"it says seed {meta.seed}")
     if meta.weights != f"seed-{chosen}.safetensors":
         _damaged(path, f"its weights must be the file seed-{chosen}.safetensors beside it")
     return meta, path
+
+
+def _check_header(path: Path, header: Header) -> None:
+    """Refuse a checkpoint of another format, or of an architecture or version this code does
+    not read, naming what it is."""
+    if header.format != FORMAT or header.version not in (2, VERSION):
+        _damaged(
+            path,
+            f"format {header.format!r} version {header.version}, expected {FORMAT!r} version "
+            f"{VERSION} (or 2)",
+        )
+    try:
+        known = architecture(header.architecture)
+    except UnknownNameError:
+        raise CheckpointError(
+            path,
+            f"holds a network of architecture {header.architecture!r} version "
+            f"{header.architecture_version}, which this version of groundwork does not know "
+            f"(it knows {', '.join(ARCHITECTURES.names())})",
+            "use the groundwork that wrote it, or train the network again",
+        ) from None
+    if header.architecture_version != known.version:
+        raise CheckpointError(
+            path,
+            f"holds a network of architecture {header.architecture!r} version "
+            f"{header.architecture_version}; this version of groundwork reads "
+            f"{known.name!r} version {known.version}",
+            "train the network again",
+        )
 
 
 def _level_record(run: TrainingRun, level: LevelResult, k: int) -> LevelRecord:
@@ -304,9 +365,17 @@ def _level_record(run: TrainingRun, level: LevelResult, k: int) -> LevelRecord:
         final_rmse=float(level.final_rmse[k]),
         retention={lv.name: float(level.retention[k, j]) for j, lv in enumerate(earlier)},
         fidelity={lv.name: float(level.fidelity[k, j]) for j, lv in enumerate(earlier)},
+        sequence_fidelity={
+            lv.name: float(level.sequence_fidelity[k, j]) for j, lv in enumerate(earlier)
+        },
         grounded_exactly={
             word: bool(exact[k, i])
             for lv, exact in zip(earlier, level.exact, strict=True)
+            for i, word in enumerate(lv.words)
+        },
+        sequence_exact={
+            word: bool(exact[k, i])
+            for lv, exact in zip(earlier, level.exact_sequence, strict=True)
             for i, word in enumerate(lv.words)
         },
         target_exact={
