@@ -2,6 +2,9 @@
 optim.SGD, its forward pass against the RecurrentNet module users see, grounding transfer of
 sequences, and the lexicons it refuses."""
 
+import hashlib
+import json
+
 import numpy as np
 import pytest
 import torch
@@ -176,5 +179,9 @@ def test_an_unknown_architecture_or_version_is_refused_by_name(
         '"architecture": "recurrent"', f'"architecture": "{architecture}"'
     )
     path.write_text(text.replace('"architecture_version": 1', f'"architecture_version": {version}'))
+    names = sorted(p.name for p in tmp_path.iterdir() if p.name != "manifest.json")
+    hashes = {name: hashlib.sha256((tmp_path / name).read_bytes()).hexdigest() for name in names}
+    manifest = {"kind": "checkpoint", "files": hashes}  # as if written so: the manifest agrees
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
     with pytest.raises(net.CheckpointError, match=message):
         net.load_checkpoint(tmp_path, four_levels)
