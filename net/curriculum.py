@@ -75,7 +75,7 @@ def train(
         results.append(
             LevelResult(
                 level=level,
-                patterns=len(made.inputs),
+                patterns=len(made.patterns.inputs),
                 iterations=iterations,
                 curves=curves,
                 retention=batch.probe(probes),

@@ -132,7 +132,10 @@ def find_stuck(run: TrainingRun) -> tuple[StageStuck, ...]:
     for result in run.levels:
         error = np.abs(result.outputs - result.targets)
         units = []
-        for k in np.flatnonzero(stuck_mask(result)):
+        # The 2011 network's outputs (seeds, words, primitives); a sequence's steps after its
+        # END have no target, so the analysis is the 2011 network's only.
+        stuck = stuck_mask(result) if result.outputs.ndim == 3 else np.zeros(len(run.seeds), bool)
+        for k in np.flatnonzero(stuck):
             word, unit = np.unravel_index(np.argmax(error[k]), error[k].shape)
             y = float(result.outputs[k, word, unit])
             units.append(
