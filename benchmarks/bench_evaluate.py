@@ -42,6 +42,9 @@ def main() -> None:
     print(f"  speed-up with 2 workers: {speedup:.2f}x (at most 2); same report: {same}")
     achieved = sum(word.word_rate.successes for word in reports[1].words)
     print(f"  words achieved: {achieved}/{episodes}")
+    for word in reports[1].words:
+        for reason, count in word.failures.items():
+            print(f"    {word.name}: {reason} ({count}x)")
 
 
 if __name__ == "__main__":
