@@ -72,7 +72,16 @@ class Rate:
 
     def __str__(self) -> str:
         low, high = self.interval
-        return f"{self.rate:6.1%} [{low:.1%}, {high:.1%}]"
+        return f"{self.rate:.1%} [{low:.1%}, {high:.1%}]"
+
+    def short(self) -> str:
+        """The rate and its interval in whole percents.
+
+        >>> Rate(9, 10).short()
+        '90% [60-98]'
+        """
+        low, high = self.interval
+        return f"{self.rate:.0%} [{low * 100:.0f}-{high * 100:.0f}]"
 
 
 @dataclass(frozen=True)
@@ -273,7 +282,8 @@ def _failures(motors: Sequence[str], results: Sequence[Result]) -> dict[str, int
     for result in results:
         for motor, achieved, reason in zip(motors, result.achieved, result.reasons, strict=True):
             if not achieved:
-                counted[f"{motor}: {_normalised(reason)}"] += 1
+                reason = _normalised(reason)
+                counted[reason if reason.startswith(f"{motor}:") else f"{motor}: {reason}"] += 1
     return dict(sorted(counted.items(), key=lambda item: (-item[1], item[0])))
 
 
@@ -422,13 +432,13 @@ def markdown(evaluation: Evaluation) -> str:
         f"# Success rates on {evaluation.robot}: {len(evaluation.words)} words"
         f" x {evaluation.seeds} seeds",
         "",
-        "Rates with their 95 % Wilson interval; every seed its own randomised scene.",
+        "Rates with their 95 % Wilson interval (in brackets); every seed its own randomised scene.",
         "",
         "| word | level | plan | word achieved | each motor program |",
         "| --- | --- | --- | --- | --- |",
     ]
     for word in evaluation.words:
-        steps = "; ".join(f"{step.motor} {step.rate.rate:.0%}" for step in word.steps)
+        steps = "; ".join(f"{step.motor} {step.rate.short()}" for step in word.steps)
         lines.append(
             f"| {word.name} | {word.level} | {' '.join(word.plan)} | {word.word_rate} | {steps} |"
         )
@@ -438,7 +448,7 @@ def markdown(evaluation: Evaluation) -> str:
         "| --- | --- | --- | --- |",
     ]
     for level in evaluation.levels:
-        programs = "; ".join(f"{name} {rate.rate:.0%}" for name, rate in level.programs.items())
+        programs = "; ".join(f"{name} {rate.short()}" for name, rate in level.programs.items())
         lines.append(
             f"| {level.level} | {' '.join(level.words)} | {level.word_rate} | {programs} |"
         )
