@@ -41,12 +41,15 @@ class TrainingConfig(BaseModel):
         description="the architecture: 'mlp' (the 2011 network, a set of primitives per word) "
         "or 'recurrent' (a Jordan network, a sequence of primitives per word)",
     )
-    hidden: int = Field(8, ge=1, description="hidden sigmoid units")
-    slope: float = Field(1.0, gt=0, description="slope (lambda) of every sigmoid")
+    hidden: int = Field(8, ge=1, le=10_000, description="hidden sigmoid units (at most 10,000)")
+    slope: float = Field(1.0, gt=0, le=100, description="slope (lambda) of every sigmoid")
     init_range: float = Field(
-        0.5, ge=0, description="weights and biases start uniform in [-init_range, init_range]"
+        0.5,
+        ge=0,
+        le=100,
+        description="weights and biases start uniform in [-init_range, init_range]",
     )
-    learning_rate: float = Field(0.2, gt=0, description="learning rate (alpha)")
+    learning_rate: float = Field(0.2, gt=0, le=100, description="learning rate (alpha)")
     momentum: float = Field(0.9, ge=0, lt=1, description="momentum (beta)")
     iterations: int = Field(30_000, ge=1, description="iterations per level (see 'iteration')")
     iteration: Iteration = Field(

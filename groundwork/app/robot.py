@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from groundwork import files
 from groundwork.errors import OutputExistsError, UsageError
 from kb.knowledge import KnowledgeBase
 
@@ -126,8 +127,14 @@ def motor_programs(base: KnowledgeBase, primitives: tuple[str, ...]) -> tuple[st
 def check_outputs(
     frames: Path | None, video: Path | None, trajectory: Path | None, force: bool
 ) -> None:
-    """Refuse, before anything runs, outputs that exist (unless ``force``): a frames directory
-    that holds anything, a video or trajectory file."""
+    """Refuse, before anything runs, outputs that could not be written (a file on the way, a
+    directory where a file is meant, no permission) and outputs that exist (unless ``force``):
+    a frames directory that holds anything, a video or trajectory file."""
+    if frames is not None:
+        files.check_writable(frames, directory=True)
+    for path in (video, trajectory):
+        if path is not None:
+            files.check_writable(path)
     if force:
         return
     if (

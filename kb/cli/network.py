@@ -170,7 +170,11 @@ def train(
     required=True,
     help="A directory written by kb train.",
 )
-@click.option("--seed", type=int, help="Which seed, when the checkpoint holds several.")
+@click.option(
+    "--seed",
+    type=click.IntRange(min=0),
+    help="Which seed, when the checkpoint holds several.",
+)
 @format_option("text", "json")
 def activate(
     word: str, paths: tuple[Path, ...], checkpoint: Path, seed: int | None, output_format: str

@@ -45,7 +45,11 @@ scene_option = click.option(
 @word_argument
 @paths_argument
 @click.option(
-    "--seed", type=int, default=0, show_default=True, help="Seed of the world (object's place)."
+    "--seed",
+    type=click.IntRange(min=0),
+    default=0,
+    show_default=True,
+    help="Seed of the world (object's place).",
 )
 @robot_option
 @format_option("text", "json")
@@ -86,7 +90,7 @@ scene_option = click.option(
 )
 @click.option(
     "--network-seed",
-    type=int,
+    type=click.IntRange(min=0),
     help="Which seed of the checkpoint, when it holds several (kb train --seeds N).",
 )
 @click.option("--stop-on-failure", is_flag=True, help="Stop at the first outcome not achieved.")

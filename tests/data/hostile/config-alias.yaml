@@ -1,0 +1,2 @@
+hidden: &h 8
+record_every: *h

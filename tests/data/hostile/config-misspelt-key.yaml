@@ -1,0 +1,1 @@
+momentun: 0.5

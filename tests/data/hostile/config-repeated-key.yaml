@@ -1,0 +1,2 @@
+hidden: 8
+hidden: 12

@@ -1,0 +1,3 @@
+hidden: 8
+---
+hidden: 9

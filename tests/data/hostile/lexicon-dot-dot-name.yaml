@@ -1,0 +1,3 @@
+name: ../../victim
+primitives: {GRASP: grasp, STOP: stop}
+words: {KEEP: GRASP and STOP}

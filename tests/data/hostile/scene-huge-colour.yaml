@@ -1,0 +1,1 @@
+object: {colour: [1e308, 0, 0, 1]}

@@ -1,0 +1,1 @@
+object: {position: [.inf, -.inf]}

@@ -1,0 +1,2 @@
+object:
+  frition: 0.5

@@ -1,0 +1,2 @@
+object:
+  shape: cube ÿþ

@@ -1,0 +1,1 @@
+object: !!python/object/apply:os.system [echo owned]

@@ -1,0 +1,123 @@
+"""Hostile and careless inputs: each ends in one clean error, never a traceback or a hang.
+
+The corpus is ``tests/data/hostile/``, its table ``cases.yaml`` (file, command, exit status,
+message). Special files (FIFOs, directories where a file is meant) cannot live in git, so
+they are made here; each runs in a subprocess with a timeout, so a read that blocks fails the
+test instead of hanging it.
+"""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from kb.cli import cli
+
+HOSTILE = Path(__file__).parent / "data" / "hostile"
+CASES = yaml.safe_load((HOSTILE / "cases.yaml").read_text(encoding="utf-8"))
+
+
+def test_every_file_of_the_corpus_has_a_case():
+    assert sorted(case["file"] for case in CASES) == sorted(
+        path.name for path in HOSTILE.iterdir() if path.name != "cases.yaml"
+    )
+
+
+@pytest.mark.parametrize("case", CASES, ids=[case["file"] for case in CASES])
+def test_a_hostile_file_gets_one_clean_error(runner, tmp_path, monkeypatch, case):
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "out"
+    args = [arg.format(file=HOSTILE / case["file"], out=out) for arg in case["args"]]
+    result = runner.invoke(cli, args)
+    assert result.exit_code == case["exit"], result.output
+    assert case["message"] in result.output
+    assert "Traceback" not in result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit)
+    assert sorted(p.name for p in tmp_path.iterdir()) == []  # nothing written anywhere
+
+
+def _kb(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    """``kb`` in a subprocess that must end within a minute (a blocking read fails here)."""
+    return subprocess.run(
+        [sys.executable, "-c", "from kb.cli import main; main()", *args],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=cwd,
+        env={**os.environ, "PYTHONPATH": str(Path(__file__).parents[1])},
+    )
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["run", "GRASP", "--scene", "{fifo}"], "fifo.yaml: is not a regular file"),
+        (["train", "--config", "{fifo}", "--out", "out"], "fifo.yaml: is not a regular file"),
+        (["run", "GRASP", "--scene", "{dir}"], "is a directory"),
+    ],
+)
+def test_a_special_file_is_refused_at_once(tmp_path, args, message):
+    os.mkfifo(tmp_path / "fifo.yaml")
+    (tmp_path / "adir.yaml").mkdir()
+    formatted = [a.format(fifo=tmp_path / "fifo.yaml", dir=tmp_path / "adir.yaml") for a in args]
+    result = _kb(*formatted, cwd=tmp_path)
+    assert result.returncode in (1, 2), result.stderr
+    assert message in result.stderr
+    assert "Traceback" not in result.stderr
+
+
+@pytest.fixture(scope="module")
+def checkpoint(tmp_path_factory):
+    import kb
+    import net
+
+    directory = tmp_path_factory.mktemp("hostile") / "checkpoint"
+    run = net.train(kb.load(), net.TrainingConfig(iterations=300), seeds=[0])
+    net.save_checkpoint(run, directory)
+    return directory
+
+
+def _weights_fifo(d: Path) -> None:
+    (d / "seed-0.safetensors").unlink()
+    os.mkfifo(d / "seed-0.safetensors")
+
+
+def _json_fifo(d: Path) -> None:
+    (d / "seed-0.json").unlink()
+    os.mkfifo(d / "seed-0.json")
+
+
+@pytest.mark.parametrize(
+    ("damage", "message"),
+    [
+        (_weights_fifo, "seed-0.safetensors is missing"),
+        (_json_fifo, "seed-0.json is missing"),
+        (lambda d: (d / "manifest.json").unlink(), "is an incomplete checkpoint"),
+        (lambda d: (d / "manifest.json").write_text("[1, 2"), "is not a manifest"),
+        (lambda d: (d / "seed-0.json").write_text("{}"), "does not match the checkpoint's"),
+    ],
+)
+def test_a_hostile_checkpoint_is_refused_and_json_output_stays_empty(
+    checkpoint, tmp_path, damage, message
+):
+    import shutil
+
+    copy = tmp_path / "copy"
+    shutil.copytree(checkpoint, copy)
+    damage(copy)
+    result = _kb("activate", "ACCEPT", "--checkpoint", str(copy), "--format", "json", cwd=tmp_path)
+    assert result.returncode == 1, result.stderr
+    assert message in result.stderr and "Traceback" not in result.stderr
+    assert result.stdout == ""
+
+
+def test_a_sound_checkpoint_prints_valid_json(checkpoint, tmp_path):
+    result = _kb(
+        "activate", "ACCEPT", "--checkpoint", str(checkpoint), "--format", "json", cwd=tmp_path
+    )
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout)["word"] == "ACCEPT"
