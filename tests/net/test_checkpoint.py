@@ -229,10 +229,14 @@ def test_transposed_weights_are_found(saved, paper):
         net.load_checkpoint(saved, paper, 2)
 
 
-def test_a_huge_shape_is_refused_before_anything_is_allocated(saved, paper):
+@pytest.mark.parametrize(
+    ("hidden", "message"),
+    [(10**12, "config.hidden: Input should be less than or equal to 10000"), (10_000, "expected")],
+)
+def test_a_huge_shape_is_refused_before_anything_is_allocated(saved, paper, hidden, message):
     config = json.loads((saved / "seed-2.json").read_text())["config"]
-    _edit_meta(saved, 2, config={**config, "hidden": 10**12})
-    with pytest.raises(net.CheckpointError, match="expected"):
+    _edit_meta(saved, 2, config={**config, "hidden": hidden})
+    with pytest.raises(net.CheckpointError, match=message):
         net.load_checkpoint(saved, paper, 2)
 
 
