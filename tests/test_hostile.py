@@ -91,6 +91,42 @@ def _json_fifo(d: Path) -> None:
     os.mkfifo(d / "seed-0.json")
 
 
+def _crafted(d: Path, change) -> None:
+    """Rewrite seed 0's weights with ``change`` and make the JSON and the manifest agree (the
+    hashes recomputed), as an attacker would: only the deeper checks stand in the way."""
+    import hashlib
+
+    from safetensors.numpy import load, save
+
+    weights = d / "seed-0.safetensors"
+    data = weights.read_bytes()
+    from safetensors import safe_open
+
+    with safe_open(weights, framework="numpy") as handle:
+        tag = handle.metadata()
+    new = save(change(load(data)), metadata=tag)
+    weights.write_bytes(new)
+    meta = json.loads((d / "seed-0.json").read_text())
+    meta["weights_sha256"] = hashlib.sha256(new).hexdigest()
+    (d / "seed-0.json").write_text(json.dumps(meta))
+    names = sorted(p.name for p in d.iterdir() if p.name != "manifest.json")
+    hashes = {n: hashlib.sha256((d / n).read_bytes()).hexdigest() for n in names}
+    (d / "manifest.json").write_text(json.dumps({"kind": "checkpoint", "files": hashes}))
+
+
+def _nan_weights(tensors):
+    tensors["output.bias"][0] = float("nan")
+    return tensors
+
+
+def _weights_elsewhere(d: Path) -> None:
+    _crafted(d, lambda tensors: tensors)
+    meta = json.loads((d / "seed-0.json").read_text())
+    meta["weights"] = "../seed-0.safetensors"
+    (d / "seed-0.json").write_text(json.dumps(meta))
+    _crafted(d, lambda tensors: tensors)  # reseal the JSON edit
+
+
 @pytest.mark.parametrize(
     ("damage", "message"),
     [
@@ -99,6 +135,8 @@ def _json_fifo(d: Path) -> None:
         (lambda d: (d / "manifest.json").unlink(), "is an incomplete checkpoint"),
         (lambda d: (d / "manifest.json").write_text("[1, 2"), "is not a manifest"),
         (lambda d: (d / "seed-0.json").write_text("{}"), "does not match the checkpoint's"),
+        (lambda d: _crafted(d, _nan_weights), "the weights are not all finite numbers"),
+        (_weights_elsewhere, "its weights must be the file seed-0.safetensors beside it"),
     ],
 )
 def test_a_hostile_checkpoint_is_refused_and_json_output_stays_empty(
