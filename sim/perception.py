@@ -142,6 +142,8 @@ def look(body: Embodiment) -> Sighting | str:
     measure it."""
     world = body.world
     assert world.object is not None
+    if getattr(type(body), "camera_joint", None) is None:
+        return f"{body.name} has no camera (its embodiment names no camera_joint)"
     rgb, points, segment = _capture(body)
     seen = segment == world.object
     table = segment == world.table

@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 import click
 
 from kb.cli.common import echo_json, format_option, paths_argument, quiet_option
+from kb.cli.robot import robot_option
 
 if TYPE_CHECKING:
     from groundwork.app.decide import Decision
@@ -43,13 +44,7 @@ if TYPE_CHECKING:
 )
 @click.option("--accept", "accept_word", metavar="WORD", help="The word run to accept.")
 @click.option("--reject", "reject_word", metavar="WORD", help="The word run to reject.")
-@click.option(
-    "--robot",
-    type=click.Choice(["icub", "panda"]),
-    default="icub",
-    show_default=True,
-    help="The embodiment.",
-)
+@robot_option
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the object's place.")
 @format_option("text", "json")
 @click.option(
