@@ -118,9 +118,13 @@ def test_a_scene_names_a_catalogue_object(tmp_path):
 @pytest.mark.parametrize("robot", ["icub", "panda"])
 def test_a_held_out_object_end_to_end_deterministic_per_seed(runner, robot):
     name = load_catalogue().held_out[0]
-    command = ["decide", "--object", name, "--robot", robot, "--seed", "2", "-q",
+    command = ["decide", "--object", name, "--robot", robot, "--seed", "1", "-q",
                "--format", "json"]  # fmt: skip
     first, second = runner.invoke(cli, command), runner.invoke(cli, command)
     assert first.exit_code == 0, first.output
-    assert first.stdout == second.stdout
-    assert json.loads(first.stdout)["decision"] in ("ACCEPT", "REJECT")
+    runs = [json.loads(result.stdout) for result in (first, second)]
+    for data in runs:
+        assert data["episode"].pop("wall_time") > 0  # the one thing a seed does not fix
+    assert runs[0] == runs[1]
+    assert runs[0]["decision"] in ("ACCEPT", "REJECT")
+    assert runs[0]["perceived"]["shape"] == runs[0]["true"]["shape"]
