@@ -36,13 +36,15 @@ import kb
 from sim.names import MOTOR_PROGRAM_NAMES
 
 _PEAK = """
-import resource, sys
+import sys
 from kb.cli import cli
 try:
     cli.main(sys.argv[1:], prog_name="kb", standalone_mode=False)
 except SystemExit:
     pass
-print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)
+# VmHWM is this process's own peak (ru_maxrss would count the parent's size before exec)
+peak = next(line for line in open("/proc/self/status") if line.startswith("VmHWM"))
+print(int(peak.split()[1]), file=sys.stderr)
 """
 
 ERROR_KINDS = ("undefined", "duplicate", "bad_name", "motor", "self_cycle", "empty", "syntax")
@@ -161,13 +163,19 @@ def peak_memory(*arguments: str) -> int:
     return int(run.stderr.strip().splitlines()[-1]) * 1024
 
 
-def measure(path: Path) -> dict[str, float]:
-    figures = {"compose floor": compose_floor(path)}
-    start = time.perf_counter()
-    reading = kb.read([path], motors=MOTOR_PROGRAM_NAMES)
-    figures["validate"] = time.perf_counter() - start
-    figures.update({f"validate.{phase}": s for phase, s in reading.seconds.items()})
-    assert reading.report.ok, reading.report.summary()
+def measure(path: Path, repeat: int) -> dict[str, float]:
+    """The figures of one lexicon; the floor and validate are the best of ``repeat`` runs,
+    taken in turn (on a loaded machine the best run is the one least disturbed)."""
+    figures: dict[str, float] = {"compose floor": float("inf"), "validate": float("inf")}
+    for _ in range(repeat):
+        figures["compose floor"] = min(figures["compose floor"], compose_floor(path))
+        start = time.perf_counter()
+        reading = kb.read([path], motors=MOTOR_PROGRAM_NAMES)
+        elapsed = time.perf_counter() - start
+        if elapsed < figures["validate"]:
+            figures["validate"] = elapsed
+            figures.update({f"validate.{phase}": s for phase, s in reading.seconds.items()})
+        assert reading.report.ok, reading.report.summary()
 
     start = time.perf_counter()
     base = kb.load([path], motors=MOTOR_PROGRAM_NAMES)
@@ -206,13 +214,16 @@ def main() -> None:
     parser.add_argument("--depth", type=int, default=12)
     parser.add_argument("--errors", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--repeat", type=int, default=3, help="Runs of the floor and of validate (best taken)."
+    )
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         for size in args.sizes:
             primitives, descriptions = generate(size, args.depth, args.seed)
             clean = Path(tmp) / f"clean-{size}.yaml"
             clean.write_text(render(primitives, descriptions, args.seed), encoding="utf-8")
-            figures = measure(clean)
+            figures = measure(clean, args.repeat)
             print(
                 f"\n{size:,} words ({len(primitives):,} primitives, {figures['n_levels']} levels, "
                 f"{figures['primitives_expanded']:,} primitives in all expansions)"

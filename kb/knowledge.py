@@ -177,7 +177,14 @@ class KnowledgeBase:
         self, name: str, memo: dict[str, T], combine: Callable[[Word, Sequence[T]], T]
     ) -> T:
         """``memo[name]``, computing it and every sub-word's value first, without recursion."""
-        self[name]
+        if name in memo:
+            return memo[name]
+        word = self[name]
+        try:  # the usual case when words are asked for in curriculum order: parts all known
+            memo[name] = combine(word, [memo[used] for used in word.description])
+            return memo[name]
+        except KeyError:
+            pass
         stack = [name]
         while stack:
             current = stack[-1]
