@@ -83,11 +83,15 @@ def duplicate_words(draft: Draft) -> Iterator[Diagnostic]:
 
 def undefined_words(draft: Draft) -> Iterator[Diagnostic]:
     """E004: a description names a word no file declares."""
+    undefined = draft.used.difference(draft.declared)  # one set operation for a clean lexicon
+    if not undefined:
+        return
     missing = [
         (word, index, name)
         for word in draft.words
+        if not undefined.isdisjoint(word.description)
         for index, name in enumerate(word.description)
-        if name not in draft.declared
+        if name in undefined
     ]
     known = list(draft.declared)
     guesses = closest_many([name for _, _, name in missing], known)
@@ -264,11 +268,13 @@ def generations(words: Sequence[Word], declared: Collection[str]) -> list[list[s
     ([['GRASP'], ['HOLD']], [['GRASP'], ['HOLD']])
     """
     level: dict[str, int] = {}
+    level_of = level.__getitem__
     try:
         for word in words:
             if word.name in level:  # defined twice: both definitions' edges count
                 raise KeyError(word.name)
-            level[word.name] = max([level[used] for used in word.description], default=-1) + 1
+            description = word.description
+            level[word.name] = max(map(level_of, description)) + 1 if description else 0
     except KeyError:  # a word used before its definition, or not defined at all
         return _kahn(words, declared)
     found: list[list[str]] = [[] for _ in range(max(level.values(), default=-1) + 1)]

@@ -43,4 +43,9 @@ def paused_gc() -> Iterator[None]:
         yield
     finally:
         if enabled:
+            # What was built meanwhile goes straight to the oldest generation (freeze, then
+            # unfreeze: two list splices); left young, the first collection after this would
+            # scan every one of the millions of objects just made.
+            gc.freeze()
+            gc.unfreeze()
             gc.enable()
