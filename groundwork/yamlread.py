@@ -220,9 +220,9 @@ def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
             repaired = row[: position - start] + " " + row[position - start + 1 :]
         syntax.append(problem)
         index = problem.line - 1
-        if len(syntax) > MAX_REPAIRS or index >= len(lines) or problem.line in skipped:
+        if len(syntax) > MAX_REPAIRS or index >= len(lines) or lines[index] == repaired:
             return Parsed(None, syntax, skipped)
-        skipped[problem.line] = lines[index]
+        skipped.setdefault(problem.line, lines[index])
         lines[index] = repaired if repaired is not None else ""
         text = "\n".join(lines)
 
@@ -241,8 +241,10 @@ def _syntax_problem(error: yaml.MarkedYAMLError, lines: list[str]) -> tuple[Prob
         previous = _previous_content_line(lines, line - 1)
         if previous is not None and ":" not in lines[previous].split(" #")[0]:
             line = previous + 1
-            column = len(lines[previous]) - len(lines[previous].lstrip()) + 1
+            column = _indent(lines[previous]) + 1
             what = ""
+        elif previous is not None and _indent(lines[previous]) < _indent(lines[line - 1]):
+            return _misindented(lines, previous, line - 1)
     elif context.startswith("while parsing a flow") and error.context_mark is not None:
         line, column = error.context_mark.line + 1, error.context_mark.column + 1
         closing = "}" if "mapping" in context else "]"
@@ -259,6 +261,32 @@ def _syntax_problem(error: yaml.MarkedYAMLError, lines: list[str]) -> tuple[Prob
         hint = "write the key, a colon and a space, then the value: KEY: value"
         repaired = _add_colon(text)
     return Problem(Kind.SYNTAX, line, column, f"not valid YAML: {what}", hint), repaired
+
+
+def _indent(text: str) -> int:
+    return len(text) - len(text.lstrip(" "))
+
+
+def _misindented(lines: list[str], previous: int, index: int) -> tuple[Problem, str | None]:
+    """A line indented deeper than the ``key: value`` above it, which nothing can be under.
+
+    When the line before that one is indented as deep as this one, the odd one out is the
+    line above (a key at column 0 in the middle of a section): it is the mistake, and it is
+    repaired by indenting it like its neighbours; otherwise this line is, and is dedented.
+    """
+    before = _previous_content_line(lines, previous)
+    depth = _indent(lines[index])
+    if before is not None and _indent(lines[before]) == depth:
+        text = lines[previous]
+        message = "not valid YAML: this line is indented less than the lines around it"
+        hint = f"indent it by {depth} spaces like the lines around it, or the lines after it less"
+        problem = Problem(Kind.SYNTAX, previous + 1, _indent(text) + 1, message, hint)
+        return problem, " " * depth + text.lstrip(" ")
+    text = lines[index]
+    message = "not valid YAML: this line is indented more than the key above it, which has a value"
+    hint = "indent it like the line above, or give the line above no value to nest it under"
+    problem = Problem(Kind.SYNTAX, index + 1, depth + 1, message, hint)
+    return problem, " " * _indent(lines[previous]) + text.lstrip(" ")
 
 
 def _previous_content_line(lines: list[str], index: int) -> int | None:

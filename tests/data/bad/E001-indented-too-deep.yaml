@@ -1,0 +1,5 @@
+primitives:
+  GRASP: grasp
+    STOP: stop  # <- E001
+words:
+  KEEP: GRASP and STOP
