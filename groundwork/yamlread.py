@@ -243,7 +243,11 @@ def _syntax_problem(error: yaml.MarkedYAMLError, lines: list[str]) -> tuple[Prob
             line = previous + 1
             column = _indent(lines[previous]) + 1
             what = ""
-        elif previous is not None and _indent(lines[previous]) < _indent(lines[line - 1]):
+        elif (
+            previous is not None
+            and _indent(lines[previous]) < _indent(lines[line - 1])
+            and _has_value(lines[previous])
+        ):
             return _misindented(lines, previous, line - 1)
     elif context.startswith("while parsing a flow") and error.context_mark is not None:
         line, column = error.context_mark.line + 1, error.context_mark.column + 1
@@ -265,6 +269,12 @@ def _syntax_problem(error: yaml.MarkedYAMLError, lines: list[str]) -> tuple[Prob
 
 def _indent(text: str) -> int:
     return len(text) - len(text.lstrip(" "))
+
+
+def _has_value(text: str) -> bool:
+    """Whether a ``key: value`` line gives its value on the line (nothing can nest under it)."""
+    _, colon, value = text.split(" #")[0].partition(": ")
+    return bool(colon and value.strip() and value.strip()[0] not in "|>")
 
 
 def _misindented(lines: list[str], previous: int, index: int) -> tuple[Problem, str | None]:
