@@ -178,7 +178,7 @@ SCENE_REFERENCE_KEYS = ("from", "name", "region", "position")
 """What a scene's ``object:`` may give when it names a catalogue object."""
 
 
-def load_decision_scene(path: Path) -> tuple[CatalogueObject | None, Scene]:
+def load_scene_file(path: Path) -> tuple[CatalogueObject | None, Scene]:
     """The scene in ``path``, and the catalogue object it names, if it names one::
 
         object: {from: objects.yaml, name: RED_BALL}   # + region: or position: if wanted
@@ -309,7 +309,7 @@ def decide(
         scene = scene_of(obj)
     else:
         assert scene_path is not None
-        obj, scene = load_decision_scene(scene_path)
+        obj, scene = load_scene_file(scene_path)
     if scene.object is None:
         raise UsageError(f"{scene_path}: the scene has no object to decide about")
     accept, reject = decisions or catalogue.decisions

@@ -128,3 +128,18 @@ def test_a_held_out_object_end_to_end_deterministic_per_seed(runner, robot):
     assert runs[0] == runs[1]
     assert runs[0]["decision"] in ("ACCEPT", "REJECT")
     assert runs[0]["perceived"]["shape"] == runs[0]["true"]["shape"]
+
+
+def test_kb_run_takes_a_scene_that_names_a_catalogue_object(runner, tmp_path):
+    (tmp_path / "objects.yaml").write_text(DEFAULT_CATALOGUE.read_text())
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(
+        "object: {from: objects.yaml, name: HEAVY_BLUE_BLOCK, position: [0.27, -0.12]}\n"
+    )
+    result = runner.invoke(cli, ["run", "SMILE", "--robot", "panda", "--scene", str(scene)])
+    assert result.exit_code == 0, result.output
+    wrong = tmp_path / "wrong.yaml"
+    wrong.write_text("object: {from: objects.yaml, name: HEAVY_BLUE_BLOK, mass: 3}\n")
+    refused = runner.invoke(cli, ["run", "SMILE", "--scene", str(wrong)])
+    assert refused.exit_code == 2
+    assert "wrong.yaml:1" in refused.stderr and "come from the catalogue" in refused.stderr
