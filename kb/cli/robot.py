@@ -126,13 +126,14 @@ def run(
     command says where it differs from the expansion; exit 1 also when it generates nothing.
     """
     import sim
+    from groundwork.app.decide import load_scene_file
     from groundwork.app.robot import check_outputs, plan_word, run_word
 
     check_outputs(frames, video, trajectory, force)
     chosen_camera = parse_camera(camera) if camera else None
     pixels = parse_size(size)
     base = load_base(paths)
-    scene = sim.load_scene(scene_path) if scene_path else sim.Scene()
+    scene = load_scene_file(scene_path)[1] if scene_path else sim.Scene()
     text = output_format == "text"
     plan = plan_word(base, word, checkpoint, network_seed)
     if text:
