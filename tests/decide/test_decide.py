@@ -143,3 +143,21 @@ def test_kb_run_takes_a_scene_that_names_a_catalogue_object(runner, tmp_path):
     refused = runner.invoke(cli, ["run", "SMILE", "--scene", str(wrong)])
     assert refused.exit_code == 2
     assert "wrong.yaml:1" in refused.stderr and "come from the catalogue" in refused.stderr
+
+
+@pytest.mark.slow
+def test_with_a_checkpoint_the_pathway_judges_and_the_word_network_expands(runner, tmp_path):
+    out = tmp_path / "run"
+    trained = runner.invoke(cli, ["train", "--objects", str(DEFAULT_CATALOGUE), "--seeds", "2",
+                                  "--out", str(out), "-q"])  # fmt: skip
+    assert trained.exit_code == 0, trained.output
+    assert "held-out decision accuracy" in trained.stdout
+    result = runner.invoke(cli, ["decide", "--object", "LIGHT_PINK_BALL", "--robot", "panda",
+                                 "--checkpoint", str(out), "--network-seed", "1", "-q",
+                                 "--format", "json"])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["pathway"] == "checkpoint" and data["network_seed"] == 1
+    assert data["episode"]["network"]["seed"] == 1
+    assert data["episode"]["plan"] == data["episode"]["network"]["active"]
+    assert "training" not in result.stderr
