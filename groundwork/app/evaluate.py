@@ -405,10 +405,9 @@ def run_on_ray(
         ) from None
     started_here = not ray.is_initialized()
     if started_here:
-        options: dict[str, object] = {"include_dashboard": False, "log_to_driver": False,
-                                      "logging_level": "ERROR"}  # fmt: skip
-        if address is None:
-            options["num_cpus"] = workers
+        options: dict[str, object] = {"log_to_driver": False, "logging_level": "ERROR"}
+        if address is None:  # a local Ray of our own: no dashboard, as many CPUs as workers
+            options.update(include_dashboard=False, num_cpus=workers)
         ray.init(address=address, **options)
     try:
         count = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
