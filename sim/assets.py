@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from groundwork import files
 from sim.errors import MissingPackageError, SimError
 
 PREPARATION_VERSION = 2
@@ -83,15 +84,8 @@ def prepared_icub_urdf(model: str = ICUB_MODEL, visuals: bool = True) -> Path:
         for link in root.findall("link"):
             for visual in link.findall("visual"):
                 link.remove(visual)
-    _write_atomically(target, ET.tostring(root, encoding="unicode"))
+    files.write_text(target, ET.tostring(root, encoding="unicode"))
     return target
-
-
-def _write_atomically(target: Path, text: str) -> None:
-    target.parent.mkdir(parents=True, exist_ok=True)
-    partial = target.with_suffix(f".{os.getpid()}.partial")
-    partial.write_text(text, encoding="utf-8")
-    partial.replace(target)
 
 
 def hull_collisions(root: ET.Element, folder: Path) -> None:
@@ -103,7 +97,7 @@ def hull_collisions(root: ET.Element, folder: Path) -> None:
             continue
         hull = folder / f"{Path(filename).stem}.obj"
         if not hull.is_file():
-            _write_atomically(hull, convex_hull_obj(read_stl(Path(filename))))
+            files.write_text(hull, convex_hull_obj(read_stl(Path(filename))))
         mesh.set("filename", str(hull))
 
 

@@ -6,6 +6,8 @@ from collections import Counter
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from groundwork import files
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
@@ -21,9 +23,9 @@ def _figure() -> Figure:
 
 
 def _save(figure: Figure, directory: Path, name: str) -> Path:
-    directory.mkdir(parents=True, exist_ok=True)
     path = directory / f"{name}.png"
-    figure.savefig(path, dpi=120)
+    with files.atomic_path(path) as temporary:
+        figure.savefig(temporary, dpi=120, format="png")
     return path
 
 
