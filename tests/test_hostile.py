@@ -159,3 +159,12 @@ def test_a_sound_checkpoint_prints_valid_json(checkpoint, tmp_path):
     )
     assert result.returncode == 0, result.stderr
     assert json.loads(result.stdout)["word"] == "ACCEPT"
+
+
+def test_json_output_never_holds_nan(capsys):
+    from groundwork.errors import OutputError
+    from kb.cli.common import echo_json
+
+    with pytest.raises(OutputError, match="NaN or infinity"):
+        echo_json({"rmse": float("nan")})
+    assert capsys.readouterr().out == ""

@@ -12,7 +12,7 @@ import click
 import click.shell_completion
 
 from groundwork import files
-from groundwork.errors import GroundworkError, OutputExistsError
+from groundwork.errors import GroundworkError, OutputError, OutputExistsError
 from kb.errors import LexiconError
 from kb.knowledge import KnowledgeBase
 from kb.load import load
@@ -73,7 +73,12 @@ def load_base(paths: tuple[Path, ...]) -> KnowledgeBase:
 
 
 def echo_json(data: object) -> None:
-    click.echo(json.dumps(data, indent=2, ensure_ascii=False))
+    """Print ``data`` as JSON; NaN or infinity is an error, never invalid JSON on stdout."""
+    try:
+        text = json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False)
+    except ValueError:
+        raise OutputError("standard output", "the data holds NaN or infinity") from None
+    click.echo(text)
 
 
 CLI_HINTS: dict[type[GroundworkError], str] = {
