@@ -4,9 +4,12 @@ A word's **hidden code** is the hidden layer's activations for its localist inpu
 higher word, after each stage from its own on, we compare its distance to the **combination**
 of its description words' codes (their mean, at the same moment) with its mean distance to
 the **unrelated** words (every other word of the lexicon that is neither in its description
-nor in that of any word it depends on, nor depends on it). A ratio below 1 says grounding
-transfer placed the word where its description is. Over seeds, means with 95 % intervals
-(Student's t) and the share of seeds whose ratio is below 1 (Wilson).
+nor in that of any word it depends on, nor depends on it), among those learned by then. A
+ratio below 1 says grounding
+transfer placed the word where its description is. As a control, its mean distance to the
+combinations of the *other* descriptions of its level: nearer its own than those says the
+place is its description's, not just where higher words go. Over seeds, means with 95 %
+intervals (Student's t) and the share of seeds whose ratio is below 1 (Wilson).
 """
 
 from __future__ import annotations
@@ -54,6 +57,9 @@ class Placement:
     stage: str
     to_description: Interval
     to_unrelated: Interval
+    to_other_descriptions: Interval | None
+    """The mean distance to the combinations of its level's other words' descriptions (None
+    for a word alone in its level)."""
     ratio: Interval
     closer: Proportion
     """Seeds in which the word is nearer its description's combination than, on average, the
@@ -65,6 +71,9 @@ class Placement:
             "stage": self.stage,
             "to_description": self.to_description.__dict__,
             "to_unrelated": self.to_unrelated.__dict__,
+            "to_other_descriptions": None
+            if self.to_other_descriptions is None
+            else self.to_other_descriptions.__dict__,
             "ratio": self.ratio.__dict__,
             "closer": self.closer.as_dict(),
         }
@@ -98,14 +107,19 @@ def placements(base: KnowledgeBase, run: TrainingRun) -> tuple[Placement, ...]:
     index = {name: i for i, name in enumerate(run.words)}
     found = []
     for level in run.levels[1:]:
+        described = {
+            word: [index[name] for name in base[word].description] for word in level.level.words
+        }
         for word in level.level.words:
-            described = [index[name] for name in base[word].description]
-            others = [index[name] for name in unrelated(base, word)]
             for later in run.levels[level.level.index :]:
+                learned = {w for lv in run.levels[: later.level.index + 1] for w in lv.level.words}
+                others = [index[name] for name in unrelated(base, word) if name in learned]
                 codes = later.hidden  # (seeds, words, hidden)
                 own = codes[:, index[word]]
-                near = np.linalg.norm(own - codes[:, described].mean(axis=1), axis=1)
+                combos = {w: codes[:, units].mean(axis=1) for w, units in described.items()}
+                near = np.linalg.norm(own - combos[word], axis=1)
                 far = np.linalg.norm(own[:, None] - codes[:, others], axis=2).mean(axis=1)
+                rivals = [np.linalg.norm(own - c, axis=1) for w, c in combos.items() if w != word]
                 ratio = near / far
                 found.append(
                     Placement(
@@ -113,6 +127,9 @@ def placements(base: KnowledgeBase, run: TrainingRun) -> tuple[Placement, ...]:
                         stage=later.name,
                         to_description=Interval.of(near),
                         to_unrelated=Interval.of(far),
+                        to_other_descriptions=Interval.of(np.mean(rivals, axis=0))
+                        if rivals
+                        else None,
                         ratio=Interval.of(ratio),
                         closer=Proportion(int((ratio < 1).sum()), len(ratio)),
                     )

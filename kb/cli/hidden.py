@@ -60,6 +60,7 @@ def analyze_net(
             p.stage,
             _interval(p.to_description.__dict__),
             _interval(p.to_unrelated.__dict__),
+            "—" if p.to_other_descriptions is None else _interval(p.to_other_descriptions.__dict__),
             _interval(p.ratio.__dict__),
             f"{p.closer.count}/{p.closer.trials}",
         ]
@@ -70,6 +71,7 @@ def analyze_net(
         "after",
         "to its description (mean of codes)",
         "to unrelated words",
+        "to its level's other descriptions",
         "ratio",
         "seeds with ratio < 1",
     ]

@@ -32,6 +32,8 @@ def test_grounding_transfer_puts_each_new_word_near_its_description(paper, check
         # Measured over 20 seeds: ratios 0.31-0.55, every seed below 1.
         assert placement.ratio.high < 1.0, placement
         assert placement.closer.fraction == 1.0
+        # Nearer its own description than its level's other descriptions: its own place.
+        assert placement.to_description.high < placement.to_other_descriptions.low, placement
 
 
 def test_analyze_net_replays_the_checkpoint_and_writes_the_plot(paper, checkpoint, tmp_path):

@@ -1,0 +1,53 @@
+"""kb replicate --readings and --restart-stuck as a user types them."""
+
+import json
+
+from kb.cli import cli
+
+
+def test_replicate_readings_prints_each_claim_per_reading_and_writes_the_report(runner, tmp_path):
+    grid = tmp_path / "grid.yaml"
+    grid.write_text(
+        "quick: {iterations: 5000}\nquick, rehearsed: {iterations: 5000, rehearse: true}\n"
+    )
+    out = tmp_path / "readings"
+    args = ["replicate", "--readings", str(grid), "--seeds", "3", "--out", str(out), "-q"]
+    result = runner.invoke(cli, args)
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    header = (
+        "| reading | what it reads the paper as | at 5,000 | Table I | all learned | all three |"
+    )
+    assert any(line.startswith(header) for line in lines)
+    row = next(line for line in lines if line.startswith("| quick |"))
+    assert "no re-presentation, union targets, iterations 5000" in row
+    assert "breaks" in row and "all learned" in row  # BG undone without re-presentation
+    assert any(line.startswith("| Table I (the paper, one run) | 0.005840 |") for line in lines)
+    data = json.loads((out / "readings.json").read_text())
+    assert [r["name"] for r in data["readings"]] == ["quick", "quick, rehearsed"]
+    assert data["readings"][0]["claims"]["all learned"]["trials"] == 3
+    assert (out / "readings.md").read_text().startswith("# Readings of the paper")
+
+
+def test_a_bad_grid_file_is_refused_with_its_line(runner, tmp_path):
+    grid = tmp_path / "grid.yaml"
+    grid.write_text("quick: {iterations: 5000}\nodd: {combine: product}\n")
+    result = runner.invoke(
+        cli, ["replicate", "--readings", str(grid), "--out", str(tmp_path / "o")]
+    )
+    assert result.exit_code != 0
+    assert "grid.yaml:2:" in result.output and "combine" in result.output
+
+
+def test_replicate_counts_every_restart(runner, tmp_path):
+    # Seed 23 sticks at HG1 (KEEP/STOP) on the shipped lexicon; a budget of 2 restarts it once.
+    out = tmp_path / "replication"
+    args = ["replicate", "--seeds", "2", "--first-seed", "22", "--restart-stuck", "2"]
+    result = runner.invoke(cli, [*args, "--out", str(out), "-q"])
+    assert result.exit_code == 0, result.output
+    assert "1 restarts of 1 seeds; 0 seeds still stuck after the budget" in result.output
+    data = json.loads((out / "replication.json").read_text())
+    log = data["no-rehearsal"]["restarts"]["log"]
+    assert [(r["seed"], r["stage"], r["word"], r["unit"]) for r in log] == [
+        (23, "HG1", "KEEP", "STOP")
+    ]
