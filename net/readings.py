@@ -154,6 +154,10 @@ class Verdict:
     stages: dict[str, dict[str, Proportion | float | None]]
     """Per stage: 'at 5,000', 'Table I' (Proportions), 'median' final RMSE, 'stuck'."""
     all_three: Proportion | None
+    each_stage: Proportion
+    """Not one of the claims: the seeds whose every stage's words are exactly grounded at the
+    end of their own stage (a weaker reading of 'all learned', which the paper's post-training
+    test after BG may have been)."""
 
     @property
     def consistent(self) -> bool:
@@ -179,6 +183,7 @@ class Verdict:
             "seeds": self.seeds,
             "claims": {name: out(held) for name, held in self.claims.items()},
             "all_three": out(self.all_three),
+            "each_stage_learned_at_its_end": out(self.each_stage),
             "consistent": self.consistent,
             "breaks": list(self.breaks),
             "stages": {
@@ -217,6 +222,15 @@ def judge(base: KnowledgeBase, reading: Reading, run: TrainingRun) -> Verdict:
         CLAIMS[2]: learned,
     }
     judged = [held for held in claims.values() if held is not None]
+    own = np.stack(
+        [
+            (
+                (result.outputs > reading.config.threshold)
+                == expected_primitives(base, result.level.words)
+            ).all(axis=(1, 2))
+            for result in run.levels
+        ]
+    )
     stuck = find_stuck(measured)
     stages = {
         result.name: {
@@ -225,6 +239,7 @@ def judge(base: KnowledgeBase, reading: Reading, run: TrainingRun) -> Verdict:
             "median": float(np.median(finals[i])),
             "paper": papers[i],
             "stuck": stuck[i].stuck,
+            "learned at its end": _share(own[i]),
         }
         for i, result in enumerate(run.levels)
     }
@@ -234,6 +249,7 @@ def judge(base: KnowledgeBase, reading: Reading, run: TrainingRun) -> Verdict:
         claims={name: None if held is None else _share(held) for name, held in claims.items()},
         stages=stages,
         all_three=_share(np.stack(judged).all(axis=0)) if len(judged) == len(CLAIMS) else None,
+        each_stage=_share(own.all(axis=0)),
     )
 
 

@@ -214,11 +214,13 @@ def readings_table(report: Summary) -> str:
                 *(_share(claims[name]) for name in claims),
                 _share(row["all_three"]),
                 verdict,
+                _share(row["each_stage_learned_at_its_end"]),
                 str(row["restarts"]["restarts"]),
             ]
         )
     names = list(report["readings"][0]["claims"]) if report["readings"] else []
-    header = ["reading", "what it reads the paper as", *names, "all three", "verdict", "restarts"]
+    header = ["reading", "what it reads the paper as", *names, "all three", "verdict"]
+    header += ["(each stage learned at its own end)", "restarts"]
     return markdown(header, rows)
 
 
@@ -274,7 +276,8 @@ def readings_text(report: Summary) -> str:
             "5,000 iterations; 'Table I': every stage ends within a factor of 2 of Table I; "
             "'all learned': after the last stage every word's active outputs are exactly its "
             "expansion's primitives. A reading is consistent when all three hold in 95% of "
-            "seeds.",
+            "seeds. The column in brackets is not a claim: every stage's words exact at the "
+            "end of their own stage, a weaker reading of 'all learned'.",
             readings_table(report),
             conclusion + " " + restarted,
             "## Table I beside each reading: median final RMSE and stuck seeds per stage",
