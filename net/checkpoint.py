@@ -304,14 +304,14 @@ def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta,
         raise CheckpointError(
             directory,
             f"holds {len(seeds)} seeds ({_spans(seeds)})",
-            "choose one (--seed; for kb run, --network-seed)",
+            "choose one (--network-seed)",
         )
     chosen = seeds[0] if seed is None else seed
     if chosen not in found:
         raise CheckpointError(
             directory,
             f"has no seed {chosen}; it holds {_spans(seeds)}",
-            "choose one of those (--seed; for kb run, --network-seed)",
+            "choose one of those (--network-seed)",
         )
     path = found[chosen]
     files.check_complete(directory, kind=KIND, verify=[path.name])

@@ -10,7 +10,7 @@ import numpy as np
 from kb.knowledge import KnowledgeBase
 from net.architecture import LevelTargets, Patterns, Probes, architecture
 from net.config import TrainingConfig
-from net.fidelity import exact_sequences, exact_sets
+from net.fidelity import exact_sequences, exact_sets, sequence_lengths
 from net.results import LevelResult, TrainingRun
 
 CHUNK = 4096
@@ -98,6 +98,7 @@ def train(
         primitives=tuple(word.name for word in base.primitives),
         levels=tuple(results),
         weights=batch.weights(),
+        lengths=sequence_lengths(base),
     )
 
 

@@ -290,3 +290,107 @@ def _share(p: Mapping[str, Any] | None) -> str:
     if p is None:
         return "—"
     return f"{100 * p['fraction']:.1f}% [{100 * p['low']:.1f}-{100 * p['high']:.1f}]"
+
+
+def seeds_phrase(n: int) -> str:
+    """``1 seed``, ``30 seeds``."""
+    return f"{n} seed{'s' * (n != 1)}"
+
+
+def final_table(summary: Summary) -> str:
+    """Each level's final RMSE over seeds, with no column of the paper's (any lexicon)."""
+    rows = [
+        [
+            level["name"],
+            str(len(level["words"])),
+            str(level["iterations"]),
+            f"{level['final_rmse']['median']:.6f}",
+            f"{level['final_rmse']['q1']:.6f}-{level['final_rmse']['q3']:.6f}",
+            spread(level["final_rmse"]),
+        ]
+        for level in summary["levels"]
+    ]
+    header = ["level", "words", "iterations", "median final RMSE", "IQR", "mean ± sd"]
+    return markdown(header, rows)
+
+
+def sequence_table(summary: Summary) -> str:
+    """Fraction of each level's words (columns) produced in exactly their expansion's sequence
+    after every stage (rows), with its targets'."""
+    names = [level["name"] for level in summary["levels"]]
+    rows = [
+        [f"after {level['name']}"]
+        + [_fraction(level["exact_sequence"][name]["mean"]) if name in level["exact_sequence"]
+           else "—" for name in names]
+        + [_fraction(level["target_sequence_fidelity"])]
+        for level in summary["levels"]
+    ]  # fmt: skip
+    return markdown(["", *names, "its targets exact"], rows)
+
+
+def length_table(summary: Summary) -> str:
+    """At the end of the curriculum, fidelity by the length of the words' expansions."""
+    rows = [
+        [
+            str(row["length"]),
+            str(row["words"]),
+            _fraction(row["exact_set"]),
+            _fraction(row["exact_sequence"]),
+        ]
+        for row in summary["by_length"]
+    ]
+    return markdown(["expansion length", "words", "exact set", "exact sequence"], rows)
+
+
+def lexicon_text(summary: Summary) -> str:
+    """A run on any lexicon: final RMSE, retention, both fidelities, fidelity by length; no
+    column or heading of the paper's."""
+    n = seeds_phrase(len(summary["seeds"]))
+    return "\n\n".join(
+        [
+            f"## Final RMSE of each level over {n}",
+            final_table(summary),
+            "## Retention: each level's RMSE after each stage, against its own targets",
+            retention_table(summary),
+            "## Exact set: fraction of words whose primitives are exactly their expansion's",
+            fidelity_table(summary),
+            "## Exact sequence: fraction of words produced in exactly their expansion's order",
+            sequence_table(summary),
+            "## By length of expansion, at the end of the curriculum",
+            length_table(summary),
+        ]
+    )
+
+
+def train_text(summary: Summary) -> str:
+    """What ``kb train`` prints: on the paper's lexicon the paper's tables (and, for another
+    architecture than the paper's, its sequences); on any other lexicon ``lexicon_text``."""
+    if all(level["paper_rmse"] is None for level in summary["levels"]):
+        return lexicon_text(summary)
+    parts = [run_text(summary)]
+    if summary["model"] != "mlp":
+        parts += [
+            "## Exact sequence: fraction of words produced in exactly their expansion's order",
+            sequence_table(summary),
+        ]
+    return "\n\n".join(parts)
+
+
+def architecture_table(summaries: Mapping[str, Summary]) -> str:
+    """At the end of the curriculum, per level and setup: RMSE, exact-set and exact-sequence
+    fidelity, each mean ± sd over seeds."""
+    last = {setup: summary["levels"][-1] for setup, summary in summaries.items()}
+    names = [level["name"] for level in next(iter(summaries.values()))["levels"]]
+    rows = [
+        [
+            name,
+            setup,
+            spread(last[setup]["retention"][name]),
+            spread(last[setup]["exact_set"][name], 3),
+            spread(last[setup]["exact_sequence"][name], 3),
+        ]
+        for name in names
+        for setup in summaries
+    ]
+    header = ["level", "setup", "RMSE", "exact set", "exact sequence"]
+    return markdown(header, rows)

@@ -99,6 +99,8 @@ class TrainingRun:
     levels: tuple[LevelResult, ...]
     weights: dict[str, np.ndarray]
     """The architecture's state dicts, stacked: each array has the seeds along its first axis."""
+    lengths: dict[str, int]
+    """Every word's expansion length (primitives, repeats included), counted bottom-up."""
 
     def position(self, seed: int) -> int:
         """Where ``seed`` is along the first axis of every array."""

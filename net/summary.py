@@ -132,6 +132,14 @@ def summarise(run: TrainingRun) -> dict[str, object]:
                 },
                 "target_fidelity": float(result.target_exact.mean()),
                 "words_not_grounded": _failures(result.exact, [r.level for r in run.levels]),
+                "exact_set": {
+                    name: asdict(Spread.of(result.fidelity[:, j])) for j, name in enumerate(earlier)
+                },
+                "exact_sequence": {
+                    name: asdict(Spread.of(result.sequence_fidelity[:, j]))
+                    for j, name in enumerate(earlier)
+                },
+                "target_sequence_fidelity": float(result.target_exact_sequence.mean()),
             }
         )
     return {
@@ -143,9 +151,31 @@ def summarise(run: TrainingRun) -> dict[str, object]:
         "seeds": list(run.seeds),
         "config": run.config.model_dump(),
         "claim": {"iteration": CLAIM_ITERATION, "rmse": CLAIM_RMSE},
+        "model": run.config.model,
+        "by_length": by_length(run),
         "rmse": f"over the patterns each stage trains on, averaged over {run.config.rmse}",
         "levels": levels,
     }
+
+
+def by_length(run: TrainingRun) -> list[dict[str, object]]:
+    """At the end of the curriculum, per length of expansion (primitives, repeats included):
+    how many words have it and the fraction of them, over seeds, produced with exactly their
+    expansion's primitives and in exactly its sequence."""
+    last = run.levels[-1]
+    words = [word for result in run.levels for word in result.level.words]
+    exact_set = np.concatenate(last.exact, axis=1)
+    exact_sequence = np.concatenate(last.exact_sequence, axis=1)
+    lengths = np.array([run.lengths[word] for word in words])
+    return [
+        {
+            "length": int(length),
+            "words": int((lengths == length).sum()),
+            "exact_set": float(exact_set[:, lengths == length].mean()),
+            "exact_sequence": float(exact_sequence[:, lengths == length].mean()),
+        }
+        for length in np.unique(lengths)
+    ]
 
 
 def _failures(exact: tuple[np.ndarray, ...], levels: Sequence[Level]) -> dict[str, float]:

@@ -6,9 +6,7 @@ This module is imported only when one of these commands runs, so it may import t
 
 from __future__ import annotations
 
-import json
 import sys
-import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -17,12 +15,9 @@ from typing import Any, Literal, TypeVar, get_args, get_origin
 import click
 from tqdm import tqdm
 
-import kb
 import net
-import net.checkpoint
 from groundwork import files
-from groundwork.app.decide import train_perception
-from groundwork.errors import GroundworkError
+from groundwork.app import network as workflows
 from kb.cli.common import (
     echo_json,
     format_option,
@@ -35,17 +30,12 @@ from kb.cli.decide import perception_text
 from kb.knowledge import KnowledgeBase
 from kb.objects import load_catalogue
 from net import report
+from net.architecture import ARCHITECTURES
 from net.config import Presentation
 from net.curriculum import Progress
-from net.figures import write_figures
-from net.readings import Reading, describe
-from net.stuck import train_restarting
-from net.summary import summarise
+from net.readings import Reading
 
 F = TypeVar("F", bound=Callable[..., Any])
-
-PAPER_FIGURES = {"BG": "fig3-BG.png", "HG1": "fig5-HG1.png", "HG2": "fig6-HG2.png"}
-"""The paper's figure numbers for the RMSE of each stage."""
 
 
 def config_options(command: F) -> F:
@@ -53,7 +43,10 @@ def config_options(command: F) -> F:
     for name, field in reversed(net.TrainingConfig.model_fields.items()):
         flag = name.replace("_", "-")
         text = f"{field.description} [default: {field.default}]"
-        if field.annotation is bool:
+        if name == "model":
+            choices = click.Choice(ARCHITECTURES.names())
+            option = click.option(f"--{flag}", name, type=choices, default=None, help=text)
+        elif field.annotation is bool:
             option = click.option(f"--{flag}/--no-{flag}", name, default=None, help=text)
         elif get_origin(field.annotation) is Literal:
             choices = click.Choice(get_args(field.annotation))
@@ -115,6 +108,12 @@ force_option = click.option(
     type=click.Path(dir_okay=False, path_type=Path),
     help="Also train the perceptual pathway on this object catalogue (kb decide uses it).",
 )
+@click.option(
+    "--figures/--no-figures",
+    default=False,
+    show_default=True,
+    help="Also draw the RMSE figures (PNG; matplotlib takes about a second).",
+)
 @config_options
 def train(
     paths: tuple[Path, ...],
@@ -126,39 +125,45 @@ def train(
     output_format: str,
     quiet: bool,
     objects: Path | None,
+    figures: bool,
     **settings: Any,
 ) -> None:
     """Train the grounding network on a lexicon, level by level, once per seed.
 
-    Prints each stage's RMSE over seeds, retention and fidelity; writes a checkpoint per seed
-    (seed-K.safetensors and seed-K.json), summary.json and the RMSE figures to --out.
+    Prints each stage's RMSE over seeds, retention and fidelity (exact set and exact
+    sequence); writes a checkpoint per seed (seed-K.safetensors and seed-K.json) and
+    summary.json to --out, and with --figures the RMSE figures. --model recurrent trains the
+    recurrent network, which produces a word's primitives in order.
     """
     base = load_base(paths)
     catalogue = load_catalogue(objects) if objects is not None else None
     config = net.load_config(config_file, _overrides(settings))
-    out = out or Path("runs") / f"train-{files.slug(base.lexicon.name, 'lexicon')}"
+    out = out or workflows.default_output(base)
     seeds = range(first_seed, first_seed + n_seeds)
-    with files.run_directory(out, force=force, kind="training run") as staging:
-        with _progress(len(base.levels) * config.iterations, len(seeds), quiet) as progress:
-            started = time.perf_counter()
-            run = net.train(base, config, seeds, progress)
-            seconds = time.perf_counter() - started
-        summary = {**summarise(run), "seconds": round(seconds, 3)}
-        net.write_checkpoint(run, staging)
-        if catalogue is not None:
-            perception = train_perception(catalogue, seeds)
-            perception.save(staging)
-            summary["perception"] = perception.as_json()
-        write_figures(run, staging)
-        files.write_json(staging / "summary.json", summary)
+    result = workflows.train(
+        base,
+        config,
+        seeds,
+        out,
+        force=force,
+        figures=figures,
+        objects=catalogue,
+        meter=_meter(quiet),
+    )
+    summary = result.summary
     if output_format == "json":
         echo_json(summary)
         return
-    click.echo(f"# {base.lexicon.name}: {len(seeds)} seeds, {seconds:.1f} s\n")
-    click.echo(report.run_text(summary) + "\n")
+    model = "" if config.model == "mlp" else f", {config.model} network"
+    click.echo(
+        f"# {base.lexicon.name}: {report.seeds_phrase(len(seeds))}{model}, {result.seconds:.1f} s\n"
+    )
+    click.echo(report.train_text(summary) + "\n")
     if catalogue is not None:
         click.echo(perception_text(summary["perception"]) + "\n")
-    click.echo(f"wrote {len(seeds)} checkpoints, summary.json and figures to {out}")
+    written = "summary.json and figures" if figures else "summary.json"
+    checkpoints = f"checkpoint{'s' * (len(seeds) != 1)}"
+    click.echo(f"wrote {len(seeds)} {checkpoints}, {written} to {out}")
 
 
 @click.command()
@@ -171,47 +176,47 @@ def train(
     help="A directory written by kb train.",
 )
 @click.option(
-    "--seed",
+    "--network-seed",
     type=click.IntRange(min=0),
-    help="Which seed, when the checkpoint holds several.",
+    help="Which network, when the checkpoint holds several seeds.",
 )
 @format_option("text", "json")
+@quiet_option
 def activate(
-    word: str, paths: tuple[Path, ...], checkpoint: Path, seed: int | None, output_format: str
+    word: str,
+    paths: tuple[Path, ...],
+    checkpoint: Path,
+    network_seed: int | None,
+    output_format: str,
+    quiet: bool,  # no progress to show, but every command takes -q
 ) -> None:
-    """The network's output for WORD: every primitive's activation, the ones above threshold,
-    and the primitives of WORD's symbolic expansion beside them."""
+    """What the network produces for WORD: the primitives in order (the recurrent network's
+    steps; the 2011 network's active outputs), every output at every step, and WORD's
+    symbolic expansion beside them."""
     base = load_base(paths)
-    base[word]  # an unknown word fails here, with a suggestion
-    model = net.load_checkpoint(checkpoint, base, seed)
-    activations = model.activate(word)
-    active = model.active_primitives(word)
-    expansion = base.expand(word)
-    exact = set(active) == set(expansion.primitives)
+    result = workflows.activate(base, word, checkpoint, network_seed)
     if output_format == "json":
-        echo_json(
-            {
-                "word": word,
-                "level": kb.level_name(base.level_of(word)),
-                "seed": model.seed,
-                "threshold": model.config.threshold,
-                "activations": activations,
-                "active": list(active),
-                "expansion": list(expansion.primitives),
-                "sequence": list(expansion.sequence),
-                "grounded_exactly": exact,
-            }
-        )
+        echo_json(result.as_json())
         return
-    click.echo(f"{word} ({kb.level_name(base.level_of(word))}), seed {model.seed}")
-    width = max(map(len, activations))
-    for name, value in activations.items():
-        bar = "█" * round(20 * value)
-        mark = "  active" if value > model.config.threshold else ""
-        click.echo(f"  {name:<{width}}  {value:.4f}  {bar:<20}{mark}")
-    click.echo(f"active:    {' '.join(active) or '(none)'}")
-    click.echo(f"expansion: {' '.join(expansion.primitives)}")
-    click.echo("grounded exactly" if exact else "NOT grounded exactly")
+    click.echo(f"{word} ({result.level}), {result.architecture} network, seed {result.seed}")
+    width = max(map(len, result.steps[0]))
+    for k, step in enumerate(result.steps):
+        if len(result.steps) > 1:
+            chosen = max(step, key=step.__getitem__)
+            click.echo(f"step {k + 1}: {chosen}")
+        for name, value in step.items():
+            bar = "█" * round(20 * value)
+            mark = "  active" if value > result.threshold and len(result.steps) == 1 else ""
+            mark = "  highest" if len(result.steps) > 1 and name == chosen else mark
+            click.echo(f"  {name:<{width}}  {value:.4f}  {bar:<20}{mark}")
+    click.echo(f"generated: {' '.join(result.generated) or '(none)'}")
+    click.echo(f"expansion: {' '.join(result.sequence)}")
+    if result.sequence_exact:
+        click.echo("the expansion's sequence, exactly")
+    elif result.grounded_exactly:
+        click.echo("the expansion's primitives, NOT in its order")
+    else:
+        click.echo("NOT the expansion's primitives")
 
 
 @click.command()
@@ -250,6 +255,14 @@ def activate(
     help="Train a stuck seed again from new random streams, up to this many times; every "
     "restart is counted in the report.",
 )
+@click.option(
+    "--model",
+    type=click.Choice(ARCHITECTURES.names()),
+    default="mlp",
+    show_default=True,
+    help="Also train this architecture (its own defaults, with and without rehearsal) and "
+    "compare it with the 2011 network: RMSE, exact-set and exact-sequence fidelity.",
+)
 @force_option
 @format_option("text", "json")
 @quiet_option
@@ -261,6 +274,7 @@ def replicate(
     presentation: str,
     grid_file: str | None,
     restarts: int,
+    model: str,
     force: bool,
     output_format: str,
     quiet: bool,
@@ -285,114 +299,27 @@ def replicate(
         _replicate_readings(base, grid_file, seeds, restarts, out, force, output_format, quiet)
         return
     out = out or Path("runs/replication")
-    setups = {
-        "no-rehearsal": net.TrainingConfig(presentation=presentation),
-        "rehearsal": net.TrainingConfig(presentation=presentation, rehearse=True),
-    }
-    settings = {
-        "lexicon": base.content_hash,
-        "seeds": list(seeds),
-        "configs": {setup: config.model_dump(mode="json") for setup, config in setups.items()},
-        "checkpoint_version": net.checkpoint.VERSION,
-        "restart_budget": restarts,
-    }
-    summaries = None if force else _replication_made_with(out, settings)
-    kept = summaries is not None
-    if summaries is None:
-        summaries = _replicate(base, setups, seeds, restarts, settings, out, force, quiet)
+    result = workflows.replicate(
+        base,
+        seeds,
+        out,
+        model=model,
+        presentation=presentation,
+        restarts=restarts,
+        force=force,
+        meter=_meter(quiet),
+    )
     if output_format == "json":
-        echo_json(summaries)
+        echo_json(result.summaries)
         return
-    click.echo(_replication_text(base, summaries))
-    if kept:
+    click.echo(result.text)
+    if result.kept:
         click.echo(
             f"\nkept {out}: it holds this replication already (same lexicon, seeds and "
             "settings); pass --force to train it again"
         )
     else:
         click.echo(f"\nwrote figures, replication.md, replication.json and checkpoints to {out}")
-
-
-def _replicate(
-    base: KnowledgeBase,
-    setups: dict[str, net.TrainingConfig],
-    seeds: range,
-    restarts: int,
-    settings: dict[str, Any],
-    out: Path,
-    force: bool,
-    quiet: bool,
-) -> dict[str, Any]:
-    """Train every setup and write the replication to ``out`` whole; its summaries.
-
-    ``out`` is written as one run directory (refused at once if another process is writing
-    it), each setup's checkpoint in it as a run directory of its own, ``settings.json`` last
-    but the manifest, so a later run can tell whether ``out`` is the replication it asks for.
-    """
-    summaries = {}
-    with files.run_directory(out, force=force, kind="replication") as staging:
-        for setup, config in setups.items():
-            total = len(base.levels) * config.iterations
-            with _progress(total, len(seeds), quiet, setup) as progress:
-                started = time.perf_counter()
-                restarted = train_restarting(base, config, seeds, restarts, progress)
-                seconds = time.perf_counter() - started
-            run = restarted.run
-            summaries[setup] = {
-                **summarise(run),
-                "reading": describe(config),
-                "restarts": restarted.as_dict(),
-                "seconds": round(seconds, 3),
-            }
-            with files.run_directory(staging / setup, kind="checkpoint") as checkpoint:
-                net.write_checkpoint(run, checkpoint)
-                files.write_json(checkpoint / "summary.json", summaries[setup])
-                if setup != "no-rehearsal":
-                    write_figures(run, checkpoint)
-            if setup == "no-rehearsal":
-                write_figures(run, staging, PAPER_FIGURES)
-        files.write_text(staging / "replication.md", _replication_text(base, summaries) + "\n")
-        files.write_json(staging / "replication.json", summaries)
-        files.write_json(staging / _SETTINGS, settings)
-    return summaries
-
-
-_SETTINGS = "settings.json"
-"""What a replication was made with: the lexicon's hash, the seeds, the configs."""
-
-
-def _replication_made_with(out: Path, settings: dict[str, Any]) -> dict[str, Any] | None:
-    """The summaries of the complete replication in ``out``, if it was made with ``settings``."""
-    if not (out / files.MANIFEST).is_file():
-        return None
-    try:
-        files.check_complete(out, kind="replication", verify=[_SETTINGS, "replication.json"])
-        made_with = json.loads(files.read_text(out / _SETTINGS))
-        summaries = json.loads(files.read_text(out / "replication.json"))
-    except (GroundworkError, ValueError):
-        return None
-    return summaries if made_with == settings else None
-
-
-def _replication_text(base: KnowledgeBase, summaries: dict[str, Any]) -> str:
-    n = len(summaries["no-rehearsal"]["seeds"])
-    parts = [f"# The paper's experiment on {base.lexicon.name}, {n} seeds"]
-    for summary in summaries.values():
-        parts.append(report.run_text(summary, summary["reading"]))
-        parts.append(_restart_text(summary["restarts"]))
-    parts += ["## At the end of the curriculum, without and with rehearsal"]
-    parts += [report.comparison_table(summaries)]
-    return "\n\n".join(parts)
-
-
-def _restart_text(restarts: dict[str, Any]) -> str:
-    if not restarts["budget"]:
-        return "No restarts: every seed is its first attempt (--restart-stuck N restarts them)."
-    return (
-        f"Restarts (criterion: {restarts['criterion']}; budget {restarts['budget']} a seed): "
-        f"{restarts['restarts']} restarts of {restarts['restarted_seeds']} seeds; "
-        f"{restarts['still_stuck']} seeds still stuck after the budget."
-    )
 
 
 def _replicate_readings(
@@ -435,11 +362,15 @@ def _replicate_readings(
     click.echo(f"\n{result.seconds:.1f} s; wrote readings.md and readings.json to {out}")
 
 
-@contextmanager
-def _progress(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> Iterator[Progress]:
-    """A progress bar on stderr (none when quiet or not a terminal), as a progress callback."""
-    with _bar(iterations, n_seeds, quiet, label) as bar:
-        yield bar.update
+def _meter(quiet: bool) -> workflows.Meter:
+    """Progress bars on stderr (none when quiet or not a terminal) for the workflows."""
+
+    @contextmanager
+    def meter(label: str, iterations: int, n_seeds: int) -> Iterator[Progress]:
+        with _bar(iterations, n_seeds, quiet, label) as bar:
+            yield bar.update
+
+    return meter
 
 
 def _bar(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> tqdm:

@@ -15,7 +15,8 @@ def trained(tmp_path_factory):
     from click.testing import CliRunner
 
     out = tmp_path_factory.mktemp("train") / "run"
-    result = CliRunner().invoke(cli, ["train", "--seeds", "2", "--out", str(out), *QUICK])
+    args = ["train", "--seeds", "2", "--out", str(out), "--figures", *QUICK]
+    result = CliRunner().invoke(cli, args)
     assert result.exit_code == 0, result.output
     return out, result.output
 
@@ -80,17 +81,19 @@ def test_train_with_a_bad_config_is_an_error_that_says_where(runner, tmp_path):
 
 def test_activate_shows_activations_beside_the_expansion(runner, trained):
     out, _ = trained
-    result = runner.invoke(cli, ["activate", "ACCEPT", "--checkpoint", str(out), "--seed", "1"])
+    result = runner.invoke(
+        cli, ["activate", "ACCEPT", "--checkpoint", str(out), "--network-seed", "1"]
+    )
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
-    assert lines[0] == "ACCEPT (HG2), seed 1"
+    assert lines[0] == "ACCEPT (HG2), mlp network, seed 1"
     assert len([line for line in lines if line.startswith("  ")]) == 8
-    assert "expansion: GRASP STOP SMILE" in lines
+    assert "expansion: GRASP STOP SMILE STOP" in lines
 
 
 def test_activate_json(runner, trained):
     out, _ = trained
-    args = ["activate", "PICK", "--checkpoint", str(out), "--seed", "0", "--format", "json"]
+    args = ["activate", "PICK", "--checkpoint", str(out), "--network-seed", "0", "--format", "json"]
     data = json.loads(runner.invoke(cli, args).output)
     assert data["expansion"] == ["GRASP", "STOP", "PULL"]
     assert list(data["activations"]) == [
@@ -104,16 +107,18 @@ def test_activate_json(runner, trained):
         "NEUTRAL",
     ]
     active = [name for name, value in data["activations"].items() if value > data["threshold"]]
-    assert data["active"] == active
+    assert data["active"] == active == data["generated"]  # the 2011 network: in output order
+    assert data["sequence"] == ["GRASP", "STOP", "PULL"]
     assert data["grounded_exactly"] == (set(active) == set(data["expansion"]))
+    assert data["sequence_exact"] == (active == data["sequence"])
 
 
 @pytest.mark.parametrize(
     ("args", "message", "status"),
     [
         (["ACCETP"], "unknown word 'ACCETP'; did you mean 'ACCEPT'?", 2),
-        (["ACCEPT"], "holds 2 seeds (0-1); choose one (--seed; for kb run, --network-seed)", 1),
-        (["ACCEPT", "--seed", "7"], "has no seed 7", 1),
+        (["ACCEPT"], "holds 2 seeds (0-1); choose one (--network-seed)", 1),
+        (["ACCEPT", "--network-seed", "7"], "has no seed 7", 1),
     ],
 )
 def test_activate_errors_are_clean(runner, trained, args, message, status):
@@ -129,7 +134,7 @@ def test_activate_with_another_lexicon_is_refused(runner, trained, tmp_path):
     lexicon = tmp_path / "other.yaml"
     lexicon.write_text("primitives: {GRASP: grasp, STOP: stop}\nwords: {KEEP: GRASP and STOP}\n")
     result = runner.invoke(
-        cli, ["activate", "KEEP", str(lexicon), "--checkpoint", str(out), "--seed", "0"]
+        cli, ["activate", "KEEP", str(lexicon), "--checkpoint", str(out), "--network-seed", "0"]
     )
     assert result.exit_code == 1
     assert "trained on lexicon 'stramandinoli2011'" in result.output
@@ -156,7 +161,7 @@ def test_replicate_prints_table_i_beside_the_paper_and_writes_the_figures(runner
     assert (out / "rehearsal" / "seed-1.safetensors").is_file()
     checkpoint = out / "rehearsal"
     activated = runner.invoke(
-        cli, ["activate", "ACCEPT", "--checkpoint", str(checkpoint), "--seed", "1"]
+        cli, ["activate", "ACCEPT", "--checkpoint", str(checkpoint), "--network-seed", "1"]
     )
     assert activated.exit_code == 0, activated.output
 
@@ -200,7 +205,9 @@ def test_an_interrupted_training_run_is_refused_by_its_readers(runner, trained, 
     copy = tmp_path / "copy"
     shutil.copytree(out, copy)
     (copy / "manifest.json").unlink()
-    result = runner.invoke(cli, ["activate", "ACCEPT", "--checkpoint", str(copy), "--seed", "0"])
+    result = runner.invoke(
+        cli, ["activate", "ACCEPT", "--checkpoint", str(copy), "--network-seed", "0"]
+    )
     assert result.exit_code == 1
     assert f"kb: error: {copy}: is an incomplete checkpoint" in result.output
     assert "Traceback" not in result.output
@@ -225,3 +232,39 @@ def test_an_infinite_learning_rate_is_refused_before_training(runner, tmp_path):
     assert result.exit_code == 2
     assert "learning_rate: Input should be a finite number" in result.output
     assert not (tmp_path / "o").exists()
+
+
+def test_train_on_a_users_lexicon_prints_no_column_of_the_papers(
+    runner, tmp_path, four_levels_file
+):
+    out = tmp_path / "run"
+    args = ["train", str(four_levels_file), "--out", str(out), *QUICK]
+    result = runner.invoke(cli, args)
+    assert result.exit_code == 0, result.output
+    assert result.output.startswith("# four-levels: 1 seed, ")
+    assert "paper" not in result.output.lower() and "Table I" not in result.output
+    assert "## Exact sequence" in result.output and "## By length of expansion" in result.output
+    assert "wrote 1 checkpoint, summary.json to" in result.output
+    assert not list(out.glob("*.png"))  # figures only when asked for
+
+
+def test_the_recurrent_network_is_trained_activated_and_produces_give_in_order(runner, tmp_path):
+    out = tmp_path / "recurrent"
+    args = ["train", "--model", "recurrent", "--out", str(out), "-q"]
+    result = runner.invoke(cli, args)
+    assert result.exit_code == 0, result.output
+    assert result.output.startswith("# stramandinoli2011: 1 seed, recurrent network, ")
+    assert "## Exact sequence" in result.output
+    activated = runner.invoke(cli, ["activate", "GIVE", "--checkpoint", str(out)])
+    assert activated.exit_code == 0, activated.output
+    lines = activated.output.splitlines()
+    assert lines[0] == "GIVE (HG1), recurrent network, seed 0"
+    steps = [line for line in lines if line.startswith("step ")]
+    assert steps == ["step 1: GRASP", "step 2: PUSH", "step 3: RELEASE", "step 4: END"]
+    assert "generated: GRASP PUSH RELEASE" in lines
+    args = ["activate", "ACCEPT", "--checkpoint", str(out), "--format", "json"]
+    data = json.loads(runner.invoke(cli, args).output)
+    assert data["architecture"] == "recurrent"
+    assert data["sequence"] == ["GRASP", "STOP", "SMILE", "STOP"]  # the expansion's, repeats
+    assert data["generated"] == [max(step, key=step.get) for step in data["steps"]][:-1]
+    assert data["sequence_exact"] == (data["generated"] == data["sequence"])

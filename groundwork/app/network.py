@@ -1,0 +1,326 @@
+"""The grounding network's workflows: train a lexicon, activate a word of a checkpoint,
+replicate the paper's experiment. Each takes models and paths and returns data; the ``kb``
+command only renders it.
+
+>>> import kb, net
+>>> result = train(kb.load(), net.TrainingConfig(iterations=300), seeds=[0], out=None)
+>>> [level["name"] for level in result.summary["levels"]]
+['BG', 'HG1', 'HG2']
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable, Sequence
+from contextlib import AbstractContextManager, nullcontext
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import kb
+import net
+import net.checkpoint
+from groundwork import files
+from groundwork.errors import GroundworkError
+from kb.knowledge import KnowledgeBase
+from kb.objects import Catalogue
+from net import report
+from net.curriculum import Progress
+from net.readings import describe
+from net.stuck import train_restarting
+from net.summary import summarise
+
+Meter = Callable[[str, int, int], AbstractContextManager[Progress | None]]
+"""Given a label, the iterations to come and the number of seeds, a context that yields a
+progress callback (or None): how a caller shows progress; the workflows never print."""
+
+PAPER_FIGURES = {"BG": "fig3-BG.png", "HG1": "fig5-HG1.png", "HG2": "fig6-HG2.png"}
+"""The paper's figure numbers for the RMSE of each stage."""
+
+
+def no_meter(label: str, iterations: int, n_seeds: int) -> AbstractContextManager[None]:
+    """No progress shown."""
+    return nullcontext()
+
+
+@dataclass(frozen=True)
+class Training:
+    """A trained lexicon: the run, its summary, how long it took and where it was written."""
+
+    run: net.TrainingRun
+    summary: dict[str, Any]
+    seconds: float
+    out: Path | None
+    figures: bool
+
+
+def default_output(base: KnowledgeBase) -> Path:
+    """``runs/train-<lexicon name>``, the name made a safe file name."""
+    return Path("runs") / f"train-{files.slug(base.lexicon.name, 'lexicon')}"
+
+
+def train(
+    base: KnowledgeBase,
+    config: net.TrainingConfig,
+    seeds: Sequence[int],
+    out: Path | None,
+    *,
+    force: bool = False,
+    figures: bool = False,
+    objects: Catalogue | None = None,
+    meter: Meter = no_meter,
+) -> Training:
+    """Train ``base`` once per seed and, unless ``out`` is None, write the checkpoints,
+    ``summary.json`` and (with ``figures``) the RMSE figures to ``out`` as one run directory
+    (refused before training if it holds anything and ``force`` is off). With ``objects``,
+    also the perceptual pathway on that catalogue (``groundwork.app.decide``)."""
+    writing = files.run_directory(out, force=force, kind="training run") if out else nullcontext()
+    with writing as staging:
+        total = _iterations(base, config)
+        with meter("", total, len(seeds)) as progress:
+            started = time.perf_counter()
+            run = net.train(base, config, seeds, progress)
+            seconds = time.perf_counter() - started
+        summary = {**summarise(run), "seconds": round(seconds, 3)}
+        perception = None
+        if objects is not None:
+            from groundwork.app.decide import train_perception
+
+            perception = train_perception(objects, seeds)
+            summary["perception"] = perception.as_json()
+        if staging is not None:
+            net.write_checkpoint(run, staging)
+            if perception is not None:
+                perception.save(staging)
+            if figures:
+                from net.figures import write_figures
+
+                write_figures(run, staging)
+            files.write_json(staging / "summary.json", summary)
+    return Training(run, summary, seconds, out, figures)
+
+
+@dataclass(frozen=True)
+class Activation:
+    """What a trained network produces for a word, beside the word's symbolic expansion."""
+
+    word: str
+    level: str
+    seed: int | None
+    architecture: str
+    threshold: float
+    steps: list[dict[str, float]]
+    """The output units' activations, one mapping per step (one step for the 2011 network)."""
+    generated: tuple[str, ...]
+    """The primitives the network produces, in order (what the robot runs)."""
+    expansion: tuple[str, ...]
+    """The distinct primitives of the word's expansion, in order of first use."""
+    sequence: tuple[str, ...]
+    """The expansion's sequence, repeats included (``kb expand``)."""
+
+    @property
+    def grounded_exactly(self) -> bool:
+        """The network produces exactly the expansion's primitives (order aside)."""
+        return set(self.generated) == set(self.expansion)
+
+    @property
+    def sequence_exact(self) -> bool:
+        """The network produces exactly the expansion's sequence."""
+        return self.generated == self.sequence
+
+    def as_json(self) -> dict[str, Any]:
+        """``kb activate --format json``: ``activations`` and ``active`` are the first step's
+        (all of the 2011 network's outputs), ``generated`` the sequence produced, ``sequence``
+        the expansion's."""
+        first = self.steps[0]
+        return {
+            "word": self.word,
+            "level": self.level,
+            "seed": self.seed,
+            "architecture": self.architecture,
+            "threshold": self.threshold,
+            "activations": first,
+            "active": [name for name, value in first.items() if value > self.threshold],
+            "steps": self.steps,
+            "generated": list(self.generated),
+            "expansion": list(self.expansion),
+            "sequence": list(self.sequence),
+            "grounded_exactly": self.grounded_exactly,
+            "sequence_exact": self.sequence_exact,
+        }
+
+
+def activate(
+    base: KnowledgeBase, word: str, checkpoint: Path, network_seed: int | None = None
+) -> Activation:
+    """The network of ``checkpoint`` (seed ``network_seed``, if it holds several) on ``word``."""
+    base[word]  # an unknown word fails here, with a suggestion
+    model = net.load_checkpoint(checkpoint, base, network_seed)
+    expansion = base.expand(word)
+    return Activation(
+        word=word,
+        level=kb.level_name(base.level_of(word)),
+        seed=model.seed,
+        architecture=model.config.model,
+        threshold=model.config.threshold,
+        steps=model.steps(word),
+        generated=model.generate(word),
+        expansion=expansion.primitives,
+        sequence=expansion.sequence,
+    )
+
+
+@dataclass(frozen=True)
+class Replication:
+    """The paper's experiment: a summary per setup, and whether ``out`` already held it."""
+
+    summaries: dict[str, dict[str, Any]]
+    text: str
+    """``replication.md``: the tables, as markdown."""
+    out: Path
+    kept: bool
+
+
+def replication_setups(
+    model: str = "mlp", presentation: str = "shuffled"
+) -> dict[str, net.TrainingConfig]:
+    """The configs a replication trains: the 2011 network without and with rehearsal and,
+    with another ``model``, that architecture beside them (its own defaults, and those
+    without rehearsal, so that its retention shows)."""
+    setups = {
+        "no-rehearsal": net.TrainingConfig(presentation=presentation),
+        "rehearsal": net.TrainingConfig(presentation=presentation, rehearse=True),
+    }
+    if model != "mlp":
+        own = net.TrainingConfig(model=model, presentation=presentation)
+        setups[model] = own
+        if own.rehearse:
+            setups[f"{model}-no-rehearsal"] = own.model_copy(update={"rehearse": False})
+    return setups
+
+
+def replicate(
+    base: KnowledgeBase,
+    seeds: Sequence[int],
+    out: Path,
+    *,
+    model: str = "mlp",
+    presentation: str = "shuffled",
+    restarts: int = 0,
+    force: bool = False,
+    meter: Meter = no_meter,
+) -> Replication:
+    """Train every setup of ``replication_setups`` on ``base`` over ``seeds`` and write the
+    replication to ``out`` whole; a complete replication already there, made with the same
+    lexicon, seeds and settings, is kept (``kept``) unless ``force``. A stuck seed is trained
+    again from new random streams up to ``restarts`` times (``net.stuck``)."""
+    setups = replication_setups(model, presentation)
+    settings = {
+        "lexicon": base.content_hash,
+        "seeds": list(seeds),
+        "configs": {setup: config.model_dump(mode="json") for setup, config in setups.items()},
+        "checkpoint_version": net.checkpoint.VERSION,
+        "restart_budget": restarts,
+    }
+    summaries = None if force else _replication_made_with(out, settings)
+    kept = summaries is not None
+    if summaries is None:
+        summaries = _replicate(base, setups, seeds, restarts, settings, out, force, meter)
+    return Replication(summaries, replication_text(base, summaries), out, kept)
+
+
+def replication_text(base: KnowledgeBase, summaries: dict[str, dict[str, Any]]) -> str:
+    """The replication's tables, as markdown."""
+    n = len(summaries["no-rehearsal"]["seeds"])
+    parts = [f"# The paper's experiment on {base.lexicon.name}, {n} seeds"]
+    for summary in summaries.values():
+        parts.append(report.run_text(summary, summary["reading"]))
+        parts.append(restart_text(summary["restarts"]))
+    parts += ["## At the end of the curriculum, without and with rehearsal"]
+    parts += [report.comparison_table(summaries)]
+    if len(summaries) > 2:
+        parts += [
+            "## Each architecture at the end of the curriculum: RMSE, exact-set and "
+            "exact-sequence fidelity, mean ± sd over seeds",
+            report.architecture_table(summaries),
+        ]
+    return "\n\n".join(parts)
+
+
+def restart_text(restarts: dict[str, Any]) -> str:
+    """One line on the restarts of stuck seeds."""
+    if not restarts["budget"]:
+        return "No restarts: every seed is its first attempt."
+    return (
+        f"Restarts (criterion: {restarts['criterion']}; budget {restarts['budget']} a seed): "
+        f"{restarts['restarts']} restarts of {restarts['restarted_seeds']} seeds; "
+        f"{restarts['still_stuck']} seeds still stuck after the budget."
+    )
+
+
+def _replicate(
+    base: KnowledgeBase,
+    setups: dict[str, net.TrainingConfig],
+    seeds: Sequence[int],
+    restarts: int,
+    settings: dict[str, Any],
+    out: Path,
+    force: bool,
+    meter: Meter,
+) -> dict[str, dict[str, Any]]:
+    """Train every setup and write the replication to ``out`` whole; its summaries.
+
+    ``out`` is written as one run directory (refused at once if another process is writing
+    it), each setup's checkpoint in it as a run directory of its own, ``settings.json`` last
+    but the manifest, so a later run can tell whether ``out`` is the replication it asks for.
+    """
+    from net.figures import write_figures
+
+    summaries = {}
+    with files.run_directory(out, force=force, kind="replication") as staging:
+        for setup, config in setups.items():
+            with meter(setup, _iterations(base, config), len(seeds)) as progress:
+                started = time.perf_counter()
+                restarted = train_restarting(base, config, seeds, restarts, progress)
+                seconds = time.perf_counter() - started
+            run = restarted.run
+            summaries[setup] = {
+                **summarise(run),
+                "reading": describe(config),
+                "restarts": restarted.as_dict(),
+                "seconds": round(seconds, 3),
+            }
+            with files.run_directory(staging / setup, kind="checkpoint") as checkpoint:
+                net.write_checkpoint(run, checkpoint)
+                files.write_json(checkpoint / "summary.json", summaries[setup])
+                if setup != "no-rehearsal":
+                    write_figures(run, checkpoint)
+            if setup == "no-rehearsal":
+                write_figures(run, staging, PAPER_FIGURES)
+        files.write_text(staging / "replication.md", replication_text(base, summaries) + "\n")
+        files.write_json(staging / "replication.json", summaries)
+        files.write_json(staging / _SETTINGS, settings)
+    return summaries
+
+
+_SETTINGS = "settings.json"
+"""What a replication was made with: the lexicon's hash, the seeds, the configs."""
+
+
+def _replication_made_with(out: Path, settings: dict[str, Any]) -> dict[str, Any] | None:
+    """The summaries of the complete replication in ``out``, if it was made with ``settings``."""
+    if not (out / files.MANIFEST).is_file():
+        return None
+    try:
+        files.check_complete(out, kind="replication", verify=[_SETTINGS, "replication.json"])
+        made_with = json.loads(files.read_text(out / _SETTINGS))
+        summaries = json.loads(files.read_text(out / "replication.json"))
+    except (GroundworkError, ValueError):
+        return None
+    return summaries if made_with == settings else None
+
+
+def _iterations(base: KnowledgeBase, config: net.TrainingConfig) -> int:
+    """How many iterations the progress callback will be told of in all."""
+    return len(base.levels) * config.iterations
