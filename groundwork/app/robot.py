@@ -102,11 +102,11 @@ def plan_word(
         import net
 
         model = net.load_checkpoint(checkpoint, base, network_seed)
-        primitives = model.active_primitives(word)
+        primitives = model.generate(word)
         network = NetworkPlan(
             checkpoint=checkpoint,
             seed=model.seed,
-            activations=model.activate(word),
+            activations=model.steps(word)[0],
             active=primitives,
             expansion=expansion,
         )
