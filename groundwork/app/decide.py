@@ -11,7 +11,7 @@ render what these return.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -290,14 +290,16 @@ def decide(
     frames: Path | None = None,
     video: Path | None = None,
     force: bool = False,
+    on_training: Callable[[Catalogue], None] | None = None,
 ) -> Decision:
     """Perceive the object (catalogue ``object_name``, or the object of ``scene_path``), judge
     it with the perceptual pathway (from ``checkpoint``, or trained now on the catalogue), and
     run ACCEPT or REJECT (``decisions`` or the catalogue's ``decisions:``) on ``robot``.
 
     The chosen word is expanded symbolically, or, with ``checkpoint``, by the trained word
-    network. ``frames`` and ``video`` record both episodes: PERCEIVE's under a ``perceive``
-    name beside the word's.
+    network; ``on_training`` is told when the pathway is about to be trained (the catalogue
+    and everything else checked). ``frames`` and ``video`` record both episodes: PERCEIVE's
+    under a ``perceive`` name beside the word's.
     """
     import kb
 
@@ -320,6 +322,8 @@ def decide(
                 f"the lexicon has no decision word {word}; give a lexicon that defines "
                 f"{accept} and {reject}, or name its own decision words"
             )
+    if checkpoint is None and on_training is not None:
+        on_training(catalogue)
     trained, pathway, used_seed = _pathway(catalogue, checkpoint, network_seed, threshold)
     perception = perceive(scene, robot, seed, *_recordings(frames, video, "perceive"), force)
     true = _true_features(scene)

@@ -12,6 +12,7 @@ from kb.cli.robot import robot_option
 
 if TYPE_CHECKING:
     from groundwork.app.decide import Decision
+    from kb.objects import Catalogue
 
 
 @click.command()
@@ -95,9 +96,12 @@ def decide(
         raise click.BadParameter("the video must be a .mp4 or .gif file", param_hint="--video")
     if (accept_word is None) != (reject_word is None):
         raise click.UsageError("--accept and --reject go together")
-    if checkpoint is None and not quiet:
-        click.echo("kb: no --checkpoint: training the perceptual pathway on the catalogue",
-                   err=True)  # fmt: skip
+
+    def training(catalogue: Catalogue) -> None:
+        if not quiet:
+            click.echo(f"kb: no --checkpoint: training the perceptual pathway on {catalogue.path}",
+                       err=True)  # fmt: skip
+
     result = run_decision(
         paths,
         object_name=object_name,
@@ -112,6 +116,7 @@ def decide(
         frames=frames,
         video=video,
         force=force,
+        on_training=training,
     )
     if result.trained is not None and not quiet:
         run = result.trained

@@ -47,11 +47,11 @@ def test_the_json_holds_perceived_true_likeness_decision_and_the_episode_kb_run_
     assert "training the perceptual pathway" in result.stderr
 
 
-def test_without_a_checkpoint_it_says_it_trains_and_with_quiet_it_does_not(runner):
-    quiet = runner.invoke(cli, ["decide", "--object", "RED_BAL", "-q"])
-    assert quiet.exit_code == 2
-    assert "did you mean 'RED_BALL'" in quiet.stderr
-    assert "training" not in quiet.stderr
+def test_an_unknown_object_is_a_usage_error_before_any_training(runner):
+    result = runner.invoke(cli, ["decide", "--object", "RED_BAL"])
+    assert result.exit_code == 2
+    assert "did you mean 'RED_BALL'" in result.stderr
+    assert "training" not in result.stderr
 
 
 def test_a_checkpoint_of_another_catalogue_is_refused_with_both_hashes(runner, tmp_path):
