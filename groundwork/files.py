@@ -65,6 +65,7 @@ def atomic_path(path: Path) -> Iterator[Path]:
         )
         os.close(descriptor)
     except OSError as error:
+        check_writable(path)  # says why, when it can: a file on the way, no permission
         raise OutputError(path, _reason(error)) from None
     temporary = Path(name)
     try:
@@ -164,8 +165,7 @@ def run_directory(path: Path, *, force: bool = False, kind: str = "run") -> Iter
     it was. What interrupted writers left beside ``path`` is cleared under the lock.
     """
     path = Path(path)
-    if path.exists() and not path.is_dir():
-        raise OutputError(path, "is a file, not a directory")
+    check_writable(path, directory=True)
     with _locked(path):
         if not force and _holds_something(path):
             raise OutputExistsError(path, kind)

@@ -168,3 +168,34 @@ def test_json_output_never_holds_nan(capsys):
     with pytest.raises(OutputError, match="NaN or infinity"):
         echo_json({"rmse": float("nan")})
     assert capsys.readouterr().out == ""
+
+
+@pytest.mark.parametrize(
+    ("args", "status", "message"),
+    [
+        (["train", "--out", "{blocker}/run", "-q"], 1, "blocker is a file"),
+        (["replicate", "--out", "{blocker}/replication", "-q"], 1, "blocker is a file"),
+        (["run", "GRASP", "--trajectory", "{blocker}/t.csv"], 1, "blocker is a file"),
+        (["run", "GRASP", "--video", "{blocker}/v.mp4"], 1, "blocker is a file"),
+        (["run", "GRASP", "--frames", "{blocker}/frames"], 1, "blocker is a file"),
+        (["run", "GRASP", "--trajectory", "{folder}"], 2, "is a directory"),
+        (["run", "GRASP", "--seed", "-1"], 2, "-1 is not in the range x>=0"),
+        (["activate", "GRASP", "--checkpoint", "{folder}", "--seed", "-1"], 2, "x>=0"),
+    ],
+)
+def test_an_output_that_cannot_be_written_is_refused_before_the_work(
+    runner, tmp_path, monkeypatch, args, status, message
+):
+    import time
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "blocker").write_text("a file, not a directory")
+    (tmp_path / "folder").mkdir()
+    formatted = [a.format(blocker=tmp_path / "blocker", folder=tmp_path / "folder") for a in args]
+    started = time.perf_counter()
+    result = runner.invoke(cli, formatted)
+    assert result.exit_code == status, result.output
+    assert message in result.output and "Traceback" not in result.output
+    assert "outcomes achieved" not in result.output  # the robot never ran
+    assert time.perf_counter() - started < 30  # nor did training
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["blocker", "folder"]
