@@ -121,3 +121,17 @@ def test_a_file_over_the_size_limit_is_one_diagnostic_before_it_is_read(write):
     report = kb.read([path], max_bytes=1000).report
     assert [d.code for d in report.diagnostics] == ["E014"]
     assert "more than the 1,000 allowed" in report.diagnostics[0].message
+
+
+def test_deep_nesting_and_alias_bombs_are_diagnostics(write):
+    deep = write("words: " + "[" * 100_000 + "]" * 100_000 + "\n", "deep.yaml")
+    report = kb.validate([deep])
+    assert [d.code for d in report.diagnostics] == ["E001"]
+    assert "nesting" in report.diagnostics[0].message
+    bomb = write(
+        "a: &a [X, X, X, X, X, X, X, X, X]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+        "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\nprimitives: {X: grasp}\n",
+        "bomb.yaml",
+    )
+    codes = {d.code for d in kb.validate([bomb]).errors}
+    assert "E017" in codes
