@@ -58,6 +58,7 @@ CODE_OF_KIND = {
 }
 """The lexicon's diagnostic code for each kind of problem the YAML reader finds."""
 
+_DEFINED, _PRIMITIVE = WordKind.DEFINED, WordKind.PRIMITIVE  # enum lookups are slow in a hot loop
 _SHORT_FORMS = {
     "primitives": "PUSH: push   (or PUSH: {motor: push, gloss: ...})",
     "words": "KEEP: GRASP and STOP   (or KEEP: {is: [GRASP, STOP], gloss: ...})",
@@ -328,7 +329,7 @@ class _Walker(DescriptionReader):
         return None
 
     def primitive(self, key_node: Scalar, value: Node) -> None:
-        name = self.declare(key_node, WordKind.PRIMITIVE)
+        name = self.declare(key_node, _PRIMITIVE)
         motor: str | None = None
         gloss: str | None = None
         ok = not isinstance(value, Refused)
@@ -362,7 +363,7 @@ class _Walker(DescriptionReader):
             self.parsed.words.append(
                 Word(
                     name=name,
-                    kind=WordKind.PRIMITIVE,
+                    kind=_PRIMITIVE,
                     motor=motor,
                     gloss=gloss,
                     file=self.file,
@@ -372,7 +373,7 @@ class _Walker(DescriptionReader):
             )
 
     def defined(self, key_node: Scalar, value: Node) -> None:
-        name = self.declare(key_node, WordKind.DEFINED)
+        name = self.declare(key_node, _DEFINED)
         gloss: str | None = None
         described: Node | None = value
         if isinstance(value, Mapping):
@@ -394,7 +395,7 @@ class _Walker(DescriptionReader):
             self.parsed.words.append(
                 Word(
                     name=name,
-                    kind=WordKind.DEFINED,
+                    kind=_DEFINED,
                     description=words,
                     gloss=gloss,
                     file=self.file,
