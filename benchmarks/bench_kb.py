@@ -149,8 +149,10 @@ def compose_floor(path: Path) -> float:
     gc.disable()
     try:
         start = time.perf_counter()
-        yaml.compose(text, Loader=yaml.CSafeLoader)
-        return time.perf_counter() - start
+        root = yaml.compose(text, Loader=yaml.CSafeLoader)
+        elapsed = time.perf_counter() - start
+        del root  # freeing the tree is not part of composing it
+        return elapsed
     finally:
         gc.enable()
 
@@ -176,6 +178,7 @@ def measure(path: Path, repeat: int) -> dict[str, float]:
             figures["validate"] = elapsed
             figures.update({f"validate.{phase}": s for phase, s in reading.seconds.items()})
         assert reading.report.ok, reading.report.summary()
+        del reading  # freed before the next run starts, not inside its timing
 
     start = time.perf_counter()
     base = kb.load([path], motors=MOTOR_PROGRAM_NAMES)
