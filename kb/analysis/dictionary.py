@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import networkx as nx
 
-from kb.analysis.grounding_set import DEFAULT_TIME_LIMIT, GroundingSet, grounding_set_of
+from kb.analysis.grounding_set import DEFAULT_BUDGET, Budget, GroundingSet, grounding_set_of
 from kb.analysis.reduction import component_labels
 from kb.knowledge import Level
 
@@ -68,11 +68,11 @@ def analyze_dictionary(
     graph: nx.DiGraph,
     *,
     name: str = "",
-    time_limit: float = DEFAULT_TIME_LIMIT,
-    exact: bool = True,
+    budget: Budget = DEFAULT_BUDGET,
+    exact: bool = False,
 ) -> DictionaryAnalysis:
     """Kernel, core, satellites, grounding set and curriculum of a dictionary's graph (the one
-    ``kb.load_dictionary`` returns); ``time_limit`` and ``exact`` go to
+    ``kb.load_dictionary`` returns); ``budget`` and ``exact`` go to
     ``minimum_grounding_set``.
 
     >>> graph = nx.DiGraph()
@@ -106,7 +106,7 @@ def analyze_dictionary(
     feedback = grounding_set_of(
         [words.names[v] for v in kernel],
         ((position[u], position[w]) for u, w in kernel_edges),
-        time_limit=time_limit,
+        budget=budget,
         exact=exact,
     )
     grounded = sorted({*undefined, *(words.index[name] for name in feedback.words)})
@@ -114,6 +114,9 @@ def analyze_dictionary(
         feedback,
         words=words.named(grounded),
         lower_bound=feedback.lower_bound + len(undefined),
+        greedy=feedback.greedy + len(undefined),
+        annealed=feedback.annealed + len(undefined),
+        bounds=tuple(bound + len(undefined) for bound in feedback.bounds),
         seconds=time.monotonic() - clock,
     )
     seconds["grounding_set"] = grounding_set.seconds

@@ -1,46 +1,67 @@
 """A grounding set: words whose direct grounding makes every other word learnable from its
-definition, that is a feedback vertex set of the dictionary graph, as small as can be found.
+definition, that is a feedback vertex set of the dictionary graph, as small as can be found, with
+a proven lower bound.
 
-The graph first shrinks by the reduction rules (``kb.analysis.reduction``). What is left goes to
-two solvers, both within one time budget:
+1. The graph shrinks by the reduction rules (``kb.analysis.reduction``); each keeps a minimum.
+2. A **greedy** set on what is left: ground the word on the most definer x defined pairs
+   (weighted by the two-word cycles it is on), shrink again, repeat.
+3. **Simulated annealing** over topological orderings from the greedy set
+   (``kb.analysis.local_search``), for a fixed number of moves from a seed.
+4. **Exact redundancy removal** on the whole graph: a word leaves the set when it lies on no
+   cycle of the graph without the rest of the set (``kb.analysis.ordering``).
+5. The **lower bound**: integer programs over lazily added cycles (``kb.analysis.lower_bound``),
+   pruned by the set found. With ``exact`` they run to optimality (or to their budget); a round
+   solved to optimality whose solution leaves no cycle proves a minimum.
 
-- a **greedy** heuristic: ground the word on the most definer x defined pairs (weighted by the
-  two-word cycles it is on), shrink again, repeat; then give back a definition to every chosen
-  word no cycle needs;
-- an **exact** integer program (scipy's HiGHS ``milp``): minimise the grounded words subject to
-  one constraint per cycle, "ground at least one of its words". There are far too many cycles to
-  list, so it starts from a shortest cycle through each word and adds the cycles its solution
-  leaves, until a solution leaves none: that solution is a minimum.
-
-Each program solved over some of the cycles is a relaxation, so its optimum (or, when the budget
-runs out, HiGHS's dual bound) is a lower bound on the minimum; the smaller of the greedy set and
-the exact solver's best set, repaired to break every cycle, is the answer.
+Every budget is a count of work, so the same graph and budget give the same set and bound on
+any machine; the wall-clock ``time_limit`` is only a safety stop, reported when hit.
 """
 
 from __future__ import annotations
 
 import heapq
-import math
 import time
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import networkx as nx
 import numpy as np
 
-from kb.analysis.cycles import Cycle, cycles_left, drop_redundant, shortest_cycle
+from kb.analysis.local_search import anneal
+from kb.analysis.lower_bound import BoundSearch, CyclePrograms
+from kb.analysis.ordering import Csr, drop_redundant, topological_order
 from kb.analysis.reduction import ShrinkingGraph
 
-DEFAULT_TIME_LIMIT = 20.0
-"""Seconds the exact solver may take before the best set found so far is returned."""
-CYCLES_PER_ROUND = 20_000
-"""Most cycles added to the integer program at once."""
-
-PACKING_CYCLE_LENGTH = 6
-"""Longest cycle the lower bound's packing looks for (longer searches cost more than they add)."""
-
 Method = Literal["reduction", "exact", "heuristic"]
+
+
+@dataclass(frozen=True)
+class Budget:
+    """How much work each stage may do: counts, never times (except the safety stop)."""
+
+    moves: int = 20_000_000
+    """Simulated annealing moves."""
+    temperatures: int = 200
+    """Temperature steps the moves are spread over."""
+    seed: int = 0
+    rounds: int = 2
+    """Integer programs solved for the lower bound (each adds the cycles the last one left)."""
+    nodes: int = 1_000
+    """Branch-and-bound nodes per integer program."""
+    gap: float = 0.02
+    """An integer program stops once its solution is within this fraction of its bound."""
+    time_limit: float | None = None
+    """Seconds after which the bound's programs stop, whatever their budget (a safety stop)."""
+
+    @classmethod
+    def exact(cls, time_limit: float | None = 600.0, **changes: object) -> Budget:
+        """The budget of ``--exact``: integer programs to optimality, round after round."""
+        return cls(**{"rounds": 200, "nodes": 100_000, "gap": 0.0, "time_limit": time_limit,
+                      **changes})  # type: ignore[arg-type]  # fmt: skip
+
+
+DEFAULT_BUDGET = Budget()
 
 
 @dataclass(frozen=True)
@@ -58,12 +79,23 @@ class GroundingSet:
     """Words left after the reduction rules (what the solvers had to work on)."""
     reduced_edges: int
     taken_by_rules: int
-    """Words the self-loop rule put in the set."""
+    """Words the reduction rules put in the set."""
+    greedy: int
+    """Size of the greedy set (rules included)."""
+    annealed: int
+    """Size after simulated annealing (rules included)."""
+    redundant: int
+    """Words the exact redundancy removal gave back their definition."""
     rounds: int
-    """Integer programs solved."""
+    """Integer programs solved for the bound."""
     cycles: int
     """Cycle constraints in the last integer program."""
-    seconds: float
+    bounds: tuple[int, ...] = field(default=())
+    """The lower bound after each round (each valid)."""
+    hit_time_limit: bool = False
+    """The safety stop ended the bound's programs before their budget."""
+    budget: Budget = DEFAULT_BUDGET
+    seconds: float = 0.0
 
     @property
     def size(self) -> int:
@@ -75,13 +107,11 @@ class GroundingSet:
 
 
 def minimum_grounding_set(
-    graph: nx.DiGraph, *, time_limit: float = DEFAULT_TIME_LIMIT, exact: bool = True
+    graph: nx.DiGraph, *, budget: Budget = DEFAULT_BUDGET, exact: bool = False
 ) -> GroundingSet:
-    """A feedback vertex set of ``graph`` (edges from defining word to defined word).
-
-    ``exact`` False, or a ``time_limit`` of 0, runs only the reduction rules and the greedy
-    heuristic (deterministic); otherwise the integer program runs for at most ``time_limit``
-    seconds after them, and the result is proven minimum if it finishes.
+    """A feedback vertex set of ``graph`` (edges from defining word to defined word), as small
+    as ``budget`` lets the search make it, with a lower bound; ``exact`` runs the bound's
+    integer programs to optimality (``Budget.exact`` unless a budget is given).
 
     >>> cycle = nx.DiGraph([("EGG", "HEN"), ("HEN", "EGG"), ("HEN", "CHICK"), ("CHICK", "HEN")])
     >>> found = minimum_grounding_set(cycle)
@@ -91,56 +121,85 @@ def minimum_grounding_set(
     names = list(graph)
     index = {name: i for i, name in enumerate(names)}
     edges = ((index[u], index[v]) for u, v in graph.edges)
-    return grounding_set_of(names, edges, time_limit=time_limit, exact=exact)
+    return grounding_set_of(names, edges, budget=budget, exact=exact)
 
 
 def grounding_set_of(
     names: Sequence[str],
     edges: Iterable[tuple[int, int]],
     *,
-    time_limit: float = DEFAULT_TIME_LIMIT,
-    exact: bool = True,
+    budget: Budget = DEFAULT_BUDGET,
+    exact: bool = False,
 ) -> GroundingSet:
     """``minimum_grounding_set`` of the graph on ``names`` whose edges join their indices."""
     start = time.monotonic()
-    full = ShrinkingGraph(len(names), edges)
+    if exact and budget == DEFAULT_BUDGET:
+        budget = Budget.exact()
+    pairs = np.fromiter((v for edge in edges for v in edge), dtype=np.int64).reshape(-1, 2)
+    full = ShrinkingGraph(len(names), map(tuple, pairs.tolist()))
     reduced = full.copy()
     taken = reduced.reduce_fully()
     reduced_words, reduced_edges = len(reduced), reduced.edges()
-    lower, rounds, cycles = len(taken), 0, 0
-    method: Method = "reduction"
-    chosen = taken
+    chosen, greedy, annealed = list(taken), len(taken), len(taken)
+    search = BoundSearch()
     if reduced.succ:
-        best = _greedy(reduced)
-        method = "heuristic"
-        remaining = time_limit - (time.monotonic() - start)
-        if exact and remaining > 0:
-            search = _ExactSearch(reduced, deadline=time.monotonic() + remaining)
-            search.run()
-            rounds, cycles = search.rounds, search.constraints
-            if search.proven is not None:
-                best, method = search.proven, "exact"
-            else:
-                repaired = _repair(reduced, search.incumbent)
-                best = repaired if len(repaired) < len(best) else best
-            lower += max(search.lower_bound, 0)
-        chosen = taken + best
-    if method != "exact":
-        chosen = drop_redundant(full, chosen)
-    if method == "heuristic":
-        lower = max(lower, len(taken) + _packing_bound(reduced))
-    ordered = tuple(names[i] for i in sorted(chosen))
+        nodes = sorted(reduced.succ)
+        local = {v: i for i, v in enumerate(nodes)}
+        graph = Csr.of(len(nodes), np.array(
+            [(local[u], local[w]) for u in nodes for w in reduced.succ[u]], dtype=np.int64
+        ))  # fmt: skip
+        first = _greedy(reduced)
+        greedy += len(first)
+        mask = np.zeros(len(nodes), dtype=bool)
+        mask[[local[v] for v in first]] = True
+        if budget.moves > 0:
+            mask = anneal(graph, mask, moves=budget.moves, seed=budget.seed,
+                          moves_per_temperature=budget.moves // max(budget.temperatures, 1))  # fmt: skip
+        annealed += int(mask.sum())
+        search = _bound(graph, mask, budget, start)
+        if search.best is not None:
+            mask = search.best
+        chosen += [nodes[i] for i in np.flatnonzero(mask)]
+    whole = Csr.of(len(names), pairs)
+    grounded = np.zeros(len(names), dtype=bool)
+    grounded[chosen] = True
+    if topological_order(whole, grounded) is None:  # pragma: no cover - the rules keep sets valid
+        grounded[_repair(full, chosen)] = True
+    before = int(grounded.sum())
+    grounded = drop_redundant(whole, grounded, np.array(chosen[::-1], dtype=np.int64))
+    words = tuple(names[i] for i in np.flatnonzero(grounded))
+    lower = len(taken) + search.lower_bound
+    method: Method = "heuristic"
+    if not reduced.succ:
+        method = "reduction"
+    elif search.proven:
+        method = "exact"
     return GroundingSet(
-        words=ordered,
-        lower_bound=len(ordered) if method != "heuristic" else min(lower, len(ordered)),
+        words=words,
+        lower_bound=min(lower, len(words)) if method != "heuristic" else lower,
         method=method,
         reduced_words=reduced_words,
         reduced_edges=reduced_edges,
         taken_by_rules=len(taken),
-        rounds=rounds,
-        cycles=cycles,
+        greedy=greedy,
+        annealed=annealed,
+        redundant=before - len(words),
+        rounds=search.integer_rounds,
+        cycles=search.cycles,
+        bounds=tuple(len(taken) + b for b in search.bounds),
+        hit_time_limit=search.hit_time_limit,
+        budget=budget,
         seconds=time.monotonic() - start,
     )
+
+
+def _bound(graph: Csr, best: np.ndarray, budget: Budget, start: float) -> BoundSearch:
+    if budget.rounds == 0:
+        return BoundSearch()
+    deadline = None if budget.time_limit is None else start + budget.time_limit
+    programs = CyclePrograms(graph, deadline=deadline)
+    programs.integer_rounds(budget.rounds, budget.nodes, budget.gap, best)
+    return programs.search
 
 
 def _score(graph: ShrinkingGraph, v: int) -> int:
@@ -151,7 +210,7 @@ def _score(graph: ShrinkingGraph, v: int) -> int:
 
 
 def _greedy(reduced: ShrinkingGraph) -> list[int]:
-    """Ground the best-scoring word, shrink, repeat; then drop the redundant words."""
+    """Ground the best-scoring word, shrink, repeat; the words in the order chosen."""
     graph = reduced.copy()
     chosen: list[int] = []
     heap = [(-_score(graph, v), v) for v in graph.succ]
@@ -172,101 +231,15 @@ def _greedy(reduced: ShrinkingGraph) -> list[int]:
         for w in changed:
             if w in graph.succ:
                 heapq.heappush(heap, (-_score(graph, w), w))
-    return drop_redundant(reduced, chosen)
+    return chosen
 
 
-def _repair(reduced: ShrinkingGraph, grounded: Sequence[int]) -> list[int]:
-    """``grounded`` plus a greedy set for the cycles it leaves, redundant words dropped."""
-    rest = reduced.copy()
+def _repair(graph: ShrinkingGraph, grounded: Sequence[int]) -> list[int]:
+    """A greedy set for the cycles ``grounded`` leaves in ``graph``."""
+    rest = graph.copy()
     touched: list[int] = []
     for v in grounded:
         if v in rest.succ:
             rest.remove(v, touched)
     extra = rest.reduce(touched)
-    if rest.succ:
-        extra += _greedy(rest)
-    return drop_redundant(reduced, [*grounded, *extra])
-
-
-def _packing_bound(graph: ShrinkingGraph) -> int:
-    """Disjoint cycles each need a grounded word of their own: a greedy packing of short ones."""
-    used: set[int] = set()
-    count = 0
-    for v in sorted(graph.succ):
-        if v in used:
-            continue
-        cycle = shortest_cycle(graph, v, used, PACKING_CYCLE_LENGTH)
-        if cycle is not None:
-            used.update(cycle)
-            count += 1
-    return count
-
-
-class _ExactSearch:
-    """The integer program over a growing pool of cycles (lazily added constraints)."""
-
-    def __init__(self, graph: ShrinkingGraph, deadline: float) -> None:
-        self.graph = graph
-        self.deadline = deadline
-        self.nodes = sorted(graph.succ)
-        self.column = {v: i for i, v in enumerate(self.nodes)}
-        self.pool: dict[frozenset[int], Cycle] = {}
-        self.lower_bound = 0
-        self.incumbent: list[int] = []
-        self.proven: list[int] | None = None
-        self.rounds = 0
-        self.constraints = 0
-
-    def run(self) -> None:
-        first = (shortest_cycle(self.graph, v) for v in self.nodes)
-        self._add(cycle for cycle in first if cycle is not None)
-        while time.monotonic() < self.deadline:
-            solution, optimal = self._solve()
-            if solution is None:
-                return
-            self.incumbent = solution
-            if not optimal:
-                return
-            left = cycles_left(self.graph, solution, CYCLES_PER_ROUND)
-            if not left:
-                self.proven = solution
-                return
-            self._add(left)
-
-    def _add(self, cycles: Iterable[Cycle]) -> None:
-        for cycle in cycles:
-            self.pool.setdefault(frozenset(cycle), cycle)
-
-    def _solve(self) -> tuple[list[int] | None, bool]:
-        """Solve over the pool; return the solution and whether HiGHS proved it optimal."""
-        from scipy.optimize import Bounds, LinearConstraint, milp
-        from scipy.sparse import csr_matrix
-
-        cycles = list(self.pool.values())
-        lengths = [len(cycle) for cycle in cycles]
-        rows = np.repeat(np.arange(len(cycles)), lengths)
-        cols = np.fromiter((self.column[v] for c in cycles for v in c), dtype=np.int64)
-        matrix = csr_matrix(
-            (np.ones(len(cols)), (rows, cols)), shape=(len(cycles), len(self.nodes))
-        )
-        remaining = self.deadline - time.monotonic()
-        if remaining <= 0:
-            return None, False
-        result = milp(
-            np.ones(len(self.nodes)),
-            constraints=LinearConstraint(matrix, lb=1, ub=np.inf),
-            integrality=np.ones(len(self.nodes)),
-            bounds=Bounds(0, 1),
-            options={"time_limit": remaining, "disp": False},
-        )
-        self.rounds += 1
-        self.constraints = len(cycles)
-        bound = getattr(result, "mip_dual_bound", None)
-        if result.status == 0:
-            bound = result.fun
-        if bound is not None and np.isfinite(bound):
-            self.lower_bound = max(self.lower_bound, math.ceil(bound - 1e-6))
-        if result.x is None:
-            return None, False
-        solution = [self.nodes[i] for i in np.flatnonzero(result.x > 0.5)]
-        return solution, result.status == 0
+    return extra + _greedy(rest) if rest.succ else extra

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from kb.analysis.depth import LexiconAnalysis, WordDepth
 from kb.analysis.dictionary import DictionaryAnalysis
 from kb.knowledge import level_name
@@ -133,7 +135,7 @@ def _table(head: tuple[str, ...], rows: list[tuple[str, ...]], numeric_from: int
 # -- output of a dictionary --------------------------------------------------------------------
 
 
-def dictionary_json(analysis: DictionaryAnalysis, time_limit: float) -> dict[str, object]:
+def dictionary_json(analysis: DictionaryAnalysis) -> dict[str, object]:
     """A dictionary's structure as JSON data: each part with its ``size`` and ``words``."""
     total = len(analysis.words)
 
@@ -166,15 +168,23 @@ def dictionary_json(analysis: DictionaryAnalysis, time_limit: float) -> dict[str
             grounding.words,
             lower_bound=grounding.lower_bound,
             optimal=grounding.optimal,
+            proven_minimum=grounding.optimal,
+            gap=grounding.size - grounding.lower_bound,
             method=grounding.method,
             undefined=len(analysis.undefined),
             feedback=grounding.size - len(analysis.undefined),
             reduced_words=grounding.reduced_words,
             reduced_edges=grounding.reduced_edges,
             taken_by_rules=grounding.taken_by_rules,
+            greedy=grounding.greedy,
+            annealed=grounding.annealed,
+            redundant=grounding.redundant,
             rounds=grounding.rounds,
+            bounds=list(grounding.bounds),
             cycles=grounding.cycles,
-            time_limit=time_limit,
+            budget=dataclasses.asdict(grounding.budget),
+            time_limit=grounding.budget.time_limit,
+            hit_time_limit=grounding.hit_time_limit,
             seconds=grounding.seconds,
         ),
         "lower_bound": grounding.lower_bound,
@@ -200,10 +210,15 @@ def dictionary_text(analysis: DictionaryAnalysis) -> str:
         return f"  {label:<14}{size:>9,}  {share}  {note}".rstrip()
 
     if grounding.optimal:
-        quality = f"minimum ({grounding.method})"
+        quality = f"proven minimum ({grounding.method})"
     else:
         gap = grounding.size - grounding.lower_bound
-        quality = f"lower bound {grounding.lower_bound:,}: at most {gap:,} above the minimum"
+        quality = (
+            f"lower bound {grounding.lower_bound:,}: not proven minimum, at most {gap:,} "
+            f"({100 * gap / grounding.size:.1f}%) above it"
+        )
+    if grounding.hit_time_limit:
+        quality += " (the safety time limit stopped the bound)"
     levels = analysis.curriculum
     shown = " ".join(f"{level.name}:{len(level.words):,}" for level in levels[:8])
     more = f" … {len(levels)} levels" if len(levels) > 8 else ""

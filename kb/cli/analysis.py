@@ -3,6 +3,7 @@ ground directly."""
 
 from __future__ import annotations
 
+import functools
 import sys
 import time
 from collections.abc import Callable, Iterator
@@ -15,7 +16,7 @@ import click
 from groundwork.errors import OutputError
 from kb.analysis.depth import DEFAULT_PRIMITIVES_LIMIT, analyze_lexicon
 from kb.analysis.dictionary import DictionaryAnalysis, analyze_dictionary
-from kb.analysis.grounding_set import DEFAULT_TIME_LIMIT
+from kb.analysis.grounding_set import DEFAULT_BUDGET, Budget
 from kb.analysis.lexicon_writer import grounded_lexicon_text
 from kb.analysis.report import (
     dictionary_json,
@@ -36,13 +37,45 @@ from kb.load import load, load_dictionary
 
 T = TypeVar("T")
 
-time_limit_option = click.option(
-    "--time-limit",
-    type=click.FloatRange(min=0),
-    default=DEFAULT_TIME_LIMIT,
-    show_default=True,
-    help="Seconds the exact grounding-set solver may take; 0 runs only the heuristic.",
-)
+
+
+def budget_options(command: Callable[..., T]) -> Callable[..., T]:
+    """The grounding-set search's options, handed to the command as ``budget`` and ``exact``."""
+    options = [
+        click.option(
+            "--exact",
+            is_flag=True,
+            help="Run the lower bound's integer programs to optimality (or their budget): "
+            "proves the set minimum or says how far it may be.",
+        ),
+        click.option("--seed", type=click.IntRange(min=0), default=DEFAULT_BUDGET.seed,
+                     show_default=True, help="Seed of the simulated annealing."),
+        click.option("--moves", type=click.IntRange(min=0), default=DEFAULT_BUDGET.moves,
+                     show_default=True, help="Simulated annealing moves (0: the greedy set)."),
+        click.option("--rounds", type=click.IntRange(min=0), default=None,
+                     help=f"Integer programs for the lower bound [default: {DEFAULT_BUDGET.rounds}, "
+                     f"{Budget.exact().rounds} with --exact; 0: no bound]."),
+        click.option("--nodes", type=click.IntRange(min=1), default=None,
+                     help=f"Branch-and-bound nodes per integer program [default: "
+                     f"{DEFAULT_BUDGET.nodes:,}, {Budget.exact().nodes:,} with --exact]."),
+        click.option("--time-limit", type=click.FloatRange(min=0), default=None,
+                     help="Safety stop in seconds for the bound's programs, reported when hit "
+                     f"[default: none, {Budget.exact().time_limit:.0f} with --exact]; the "
+                     "budgets above are counts, so results do not depend on the machine."),
+    ]  # fmt: skip
+
+    def wrapper(**kwargs: object) -> T:
+        exact = bool(kwargs.pop("exact"))
+        given = {key: kwargs.pop(key) for key in ("seed", "moves", "rounds", "nodes", "time_limit")}
+        given = {key: value for key, value in given.items() if value is not None}
+        budget = Budget.exact(**given) if exact else Budget(**given)  # type: ignore[arg-type]
+        return command(budget=budget, exact=exact, **kwargs)
+
+    wrapper = functools.update_wrapper(wrapper, command)
+    for option in reversed(options):
+        wrapper = option(wrapper)
+    return wrapper
+
 WARNINGS_SHOWN = 20
 """Groups of indistinguishable words printed on stderr; JSON lists them all."""
 
@@ -87,7 +120,7 @@ class _Progress:
     type=click.Path(file_okay=False, path_type=Path),
     help="Also draw the figures as PNG files in this directory.",
 )
-@time_limit_option
+@budget_options
 @click.option(
     "--primitives-limit",
     type=click.IntRange(min=0),
@@ -102,7 +135,8 @@ def analyze(
     dictionary: bool,
     output_format: str,
     plots_dir: Path | None,
-    time_limit: float,
+    budget: Budget,
+    exact: bool,
     primitives_limit: int,
     quiet: bool,
 ) -> None:
@@ -120,8 +154,8 @@ def analyze(
     if dictionary:
         if not paths:
             raise UsageError("kb analyze --dictionary needs the PATH of a dictionary lexicon")
-        result = _analyze_dictionary(paths, time_limit, progress)
-        data = dictionary_json(result, time_limit)
+        result = _analyze_dictionary(paths, budget, exact, progress)
+        data = dictionary_json(result)
         data["seconds"] = {**progress.seconds, **result.seconds}
         if output_format == "json":
             echo_json(data)
@@ -156,12 +190,12 @@ def analyze(
 
 
 def _analyze_dictionary(
-    paths: tuple[Path, ...], time_limit: float, progress: _Progress
+    paths: tuple[Path, ...], budget: Budget, exact: bool, progress: _Progress
 ) -> DictionaryAnalysis:
     lexicon, graph = progress.run("loading", lambda: load_dictionary(paths))
     return progress.run(
         "analysis",
-        lambda: analyze_dictionary(graph, name=lexicon.name, time_limit=time_limit),
+        lambda: analyze_dictionary(graph, name=lexicon.name, budget=budget, exact=exact),
     )
 
 
@@ -196,11 +230,16 @@ def _plots(
     type=click.Path(dir_okay=False, path_type=Path),
     help="The lexicon file to write.",
 )
-@time_limit_option
+@budget_options
 @format_option("text", "json")
 @quiet_option
 def ground(
-    paths: tuple[Path, ...], out: Path, time_limit: float, output_format: str, quiet: bool
+    paths: tuple[Path, ...],
+    out: Path,
+    budget: Budget,
+    exact: bool,
+    output_format: str,
+    quiet: bool,
 ) -> None:
     """Write a dictionary as a lexicon: its grounding set as primitives, the rest by level.
 
@@ -210,7 +249,8 @@ def ground(
     progress = _Progress(quiet)
     lexicon, graph = progress.run("loading", lambda: load_dictionary(paths))
     result = progress.run(
-        "analysis", lambda: analyze_dictionary(graph, name=lexicon.name, time_limit=time_limit)
+        "analysis",
+        lambda: analyze_dictionary(graph, name=lexicon.name, budget=budget, exact=exact),
     )
     text = progress.run("writing", lambda: grounded_lexicon_text(lexicon, result))
     write_text(out, text)

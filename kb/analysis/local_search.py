@@ -1,0 +1,179 @@
+"""Simulated annealing over topological orderings (Galinier, Lemamou & Bouzidi, "Applying local
+search to the feedback vertex set problem", J. Heuristics 19, 2013), compiled with numba.
+
+The state is a sequence of the words not grounded, in an order where every definer comes before
+the words it defines (so they leave no cycle). A move takes a grounded word ``v`` and puts it into
+the sequence either just before the first word it defines (then its definers that come later
+conflict) or just after its last definer (then the words it defines that come earlier conflict);
+the conflicting words leave the sequence and are grounded instead. A move's cost is the number of
+conflicts minus one: moves of cost 0 are one-for-one swaps, of cost 1 two-for-one swaps the other
+way. Moves that lower the cost are always taken, others with probability ``exp(-cost / T)``; the
+temperature falls by ``COOLING`` every ``moves_per_temperature`` moves.
+
+The budget is a number of moves, never a time, and the random numbers come from a seed, so the
+same graph, seed and budget give the same set on every machine.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from kb.analysis.ordering import Csr, topological_order
+
+_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+
+INITIAL_TEMPERATURE = 0.6
+COOLING = 0.99
+SPACING = 2.0**20
+"""Gap between the position labels of neighbouring words after a relabelling."""
+
+
+def anneal(
+    graph: Csr,
+    grounded: np.ndarray,
+    *,
+    moves: int,
+    seed: int,
+    moves_per_temperature: int,
+    temperature: float = INITIAL_TEMPERATURE,
+) -> np.ndarray:
+    """A grounding set of ``graph`` no larger than ``grounded`` (which must break every cycle),
+    after ``moves`` moves of simulated annealing; a boolean mask."""
+    order = topological_order(graph, grounded)
+    if order is None:
+        raise ValueError("the starting set leaves a cycle")
+    return _anneal(
+        graph.out_start,
+        graph.out_nodes,
+        graph.in_start,
+        graph.in_nodes,
+        order,
+        np.int64(moves),
+        np.int64(max(moves_per_temperature, 1)),
+        np.int64(seed),
+        float(temperature),
+    )
+
+
+@njit(**_JIT)
+def _relabel(label, following, head):  # noqa: ANN001, ANN202
+    at = head
+    value = 0.0
+    while at >= 0:
+        label[at] = value
+        value += SPACING
+        at = following[at]
+
+
+@njit(**_JIT)
+def _anneal(out_start, out_nodes, in_start, in_nodes, order, moves, per_temperature, seed, temperature):  # noqa: ANN001, ANN202, C901, PLR0912, PLR0915
+    np.random.seed(seed)
+    n = len(out_start) - 1
+    head, tail = n, n + 1  # sentinels around the sequence
+    label = np.zeros(n + 2)
+    following = np.full(n + 2, -1, dtype=np.int64)
+    previous = np.full(n + 2, -1, dtype=np.int64)
+    placed = np.zeros(n, dtype=np.bool_)
+    at = head
+    for v in order:
+        following[at] = v
+        previous[v] = at
+        placed[v] = True
+        at = v
+    following[at] = tail
+    previous[tail] = at
+    _relabel(label, following, head)
+    # The grounded words, in a list with each one's index, for drawing one at random.
+    outside = np.empty(n, dtype=np.int64)
+    where = np.full(n, -1, dtype=np.int64)
+    count = 0
+    for v in range(n):
+        if not placed[v]:
+            outside[count] = v
+            where[v] = count
+            count += 1
+    best = placed.copy()
+    best_count = count
+    conflicts = np.empty(n, dtype=np.int64)
+    for move in range(moves):
+        if count == 0:
+            break
+        if move > 0 and move % per_temperature == 0:
+            temperature *= COOLING
+        v = outside[np.random.randint(count)]
+        # Just before the first word v defines: its definers placed at or after it conflict.
+        first = tail
+        for i in range(out_start[v], out_start[v + 1]):
+            w = out_nodes[i]
+            if placed[w] and label[w] < label[first]:
+                first = w
+        before_cost = 0
+        for i in range(in_start[v], in_start[v + 1]):
+            u = in_nodes[i]
+            if placed[u] and label[u] >= label[first]:
+                before_cost += 1
+        # Just after its last definer: the words it defines placed at or before it conflict.
+        last = head
+        for i in range(in_start[v], in_start[v + 1]):
+            u = in_nodes[i]
+            if placed[u] and label[u] > label[last]:
+                last = u
+        after_cost = 0
+        for i in range(out_start[v], out_start[v + 1]):
+            w = out_nodes[i]
+            if placed[w] and label[w] <= label[last]:
+                after_cost += 1
+        before = before_cost < after_cost or (
+            before_cost == after_cost and np.random.random() < 0.5
+        )
+        cost = (before_cost if before else after_cost) - 1
+        if cost > 0 and np.random.random() >= np.exp(-cost / temperature):
+            continue
+        # Put v in place, then take out the words it conflicts with.
+        if before:
+            right = first
+            left = previous[first]
+        else:
+            left = last
+            right = following[last]
+        middle = 0.5 * (label[left] + label[right])
+        if not label[left] < middle < label[right]:
+            _relabel(label, following, head)
+            middle = 0.5 * (label[left] + label[right])
+        label[v] = middle
+        following[left] = v
+        previous[v] = left
+        following[v] = right
+        previous[right] = v
+        placed[v] = True
+        gone = outside[count - 1]
+        outside[where[v]] = gone
+        where[gone] = where[v]
+        where[v] = -1
+        count -= 1
+        taken = 0
+        if before:
+            for i in range(in_start[v], in_start[v + 1]):
+                u = in_nodes[i]
+                if placed[u] and label[u] > label[v]:
+                    conflicts[taken] = u
+                    taken += 1
+        else:
+            for i in range(out_start[v], out_start[v + 1]):
+                w = out_nodes[i]
+                if placed[w] and label[w] < label[v]:
+                    conflicts[taken] = w
+                    taken += 1
+        for k in range(taken):
+            u = conflicts[k]
+            placed[u] = False
+            following[previous[u]] = following[u]
+            previous[following[u]] = previous[u]
+            outside[count] = u
+            where[u] = count
+            count += 1
+        if count < best_count:
+            best_count = count
+            best[:] = placed
+    return ~best
