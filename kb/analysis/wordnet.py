@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import re
 from collections import Counter
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
@@ -170,8 +170,16 @@ class ImportCounts:
     tokens: int = 0
     """Tokens in the glosses used (each synset's gloss counted once)."""
     stop_words: int = 0
+    stop_word_nouns: int = 0
+    """Stop words taken as nouns after a determiner (*an are*, *your will*)."""
+    stop_word_definitions: int = 0
+    """Words whose glosses have only stop words, defined by those that are lemmas (LOITER:
+    "be about")."""
     collocations: int = 0
     """Runs of tokens taken as one multi-word lemma."""
+    collocations_split: int = 0
+    """Multi-word lemmas in a word's own definition that are the word itself: its parts
+    define it instead (YOUNG_WOMAN: "a young woman")."""
     inflections_reduced: int = 0
     """Tokens turned into a different lemma by morphy."""
     tokens_split: int = 0
@@ -196,19 +204,33 @@ class ImportCounts:
 
 
 @dataclass(frozen=True)
+class GlossOptions:
+    """Which parts of a gloss define the word (the published method's switches)."""
+
+    first_clause: bool = False
+    """Only the gloss up to its first ``;`` (its first clause)."""
+    multiword: bool = True
+    """Take runs of tokens that are multi-word lemmas as those lemmas."""
+
+
+@dataclass(frozen=True)
 class WordNetImport:
     """The dictionary lexicon's entries in name order, and what the import counted."""
 
     entries: tuple[Entry, ...]
     counts: ImportCounts
     senses: Senses
+    options: GlossOptions
 
 
 EXAMPLES_KEPT = 20
 
 
-def import_wordnet(wordnet: WordNet, *, senses: Senses = "all") -> WordNetImport:
+def import_wordnet(
+    wordnet: WordNet, *, senses: Senses = "all", options: GlossOptions | None = None
+) -> WordNetImport:
     """Every lemma of ``wordnet`` as a dictionary entry (rules in this module's docstring)."""
+    options = options or GlossOptions()
     counts = ImportCounts()
     lemmas = sorted(set().union(*(wordnet.senses[pos] for pos in PARTS_OF_SPEECH)))
     counts.lemmas = len(lemmas)
@@ -222,7 +244,7 @@ def import_wordnet(wordnet: WordNet, *, senses: Senses = "all") -> WordNetImport
             continue
         groups.setdefault(name, []).append(lemma)
     counts.merged_lemmas = sum(len(group) - 1 for group in groups.values())
-    reader = _GlossReader(wordnet, counts)
+    reader = _GlossReader(wordnet, counts, options)
     entries = []
     for name in sorted(groups):
         synsets = dict.fromkeys(
@@ -235,7 +257,10 @@ def import_wordnet(wordnet: WordNet, *, senses: Senses = "all") -> WordNetImport
             if offset not in wordnet.definitions[pos]:
                 raise WordNetError(f"index.{pos}", f"{name} has synset {offset}, not in data.{pos}")
         counts.senses += len(synsets)
-        words = dict.fromkeys(w for synset in synsets for w in reader.content_names(*synset))
+        words = _definition(name, synsets, reader, counts, stop_words=False)
+        if not words or words.keys() == {name}:
+            words = _definition(name, synsets, reader, counts, stop_words=True)
+            counts.stop_word_definitions += bool(words.keys() - {name})
         if name in words:
             del words[name]
             counts.self_references += 1
@@ -246,62 +271,98 @@ def import_wordnet(wordnet: WordNet, *, senses: Senses = "all") -> WordNetImport
     counts.undefined = sum(1 for entry in entries if entry.is_primitive)
     counts.defined = counts.words - counts.undefined
     counts.unknown_examples = reader.unknown.most_common(EXAMPLES_KEPT)
-    return WordNetImport(entries=tuple(entries), counts=counts, senses=senses)
+    return WordNetImport(entries=tuple(entries), counts=counts, senses=senses, options=options)
 
 
 def _chosen(offsets: tuple[str, ...], senses: Senses) -> tuple[str, ...]:
     return offsets if senses == "all" else offsets[:1]
 
 
+Item = str | tuple[str, tuple[str, ...]]
+"""A content word of a gloss: a name, or a multi-word lemma's name with the names of its parts
+(used instead when the lemma is the word being defined)."""
+
+DETERMINERS = frozenset({"a", "an", "the", "my", "your", "his", "her", "its", "our", "their"})
+"""After one of these, a stop word that is a noun lemma is that noun (*an are*, *your will*)."""
+
+
 class _GlossReader:
     """Turns a synset's gloss into the names of its content words, each gloss read once."""
 
-    def __init__(self, wordnet: WordNet, counts: ImportCounts) -> None:
+    def __init__(self, wordnet: WordNet, counts: ImportCounts, options: GlossOptions) -> None:
         self.wordnet = wordnet
         self.morphy = wordnet.morphy
         self.counts = counts
+        self.options = options
         self.unknown: Counter[str] = Counter()
-        self.cache: dict[tuple[str, str], tuple[str, ...]] = {}
+        self.cache: dict[tuple[str, str, bool], tuple[Item, ...]] = {}
         known = set().union(*(wordnet.senses[pos] for pos in PARTS_OF_SPEECH))
-        self.multiword = {lemma for lemma in known if "_" in lemma}
+        self.nouns = set(wordnet.senses["noun"])
+        self.multiword = {lemma for lemma in known if "_" in lemma} if options.multiword else set()
         self.prefixes = {
             tuple(parts[:end])
             for parts in (lemma.split("_") for lemma in self.multiword)
             for end in range(1, len(parts))
         }
 
-    def content_names(self, pos: str, offset: str) -> tuple[str, ...]:
-        key = (pos, offset)
+    def content_names(self, pos: str, offset: str, stop_words: bool = False) -> tuple[Item, ...]:
+        """The gloss's content words; with ``stop_words``, its stop words that are lemmas too
+        (for a word whose glosses have no other)."""
+        key = (pos, offset, stop_words)
         if key not in self.cache:
-            self.cache[key] = tuple(self._read(self.wordnet.definitions[pos][offset]))
+            definition = self.wordnet.definitions[pos][offset]
+            if self.options.first_clause:
+                definition = definition.split(";", 1)[0]
+            self.cache[key] = tuple(self._read(definition, stop_words))
         return self.cache[key]
 
-    def _read(self, definition: str) -> Iterator[str]:
+    def _read(self, definition: str, stop_words: bool) -> Iterator[Item]:
         tokens = _TOKEN.findall(definition.lower())
-        self.counts.tokens += len(tokens)
+        if not stop_words:
+            self.counts.tokens += len(tokens)
         at = 0
         while at < len(tokens):
-            token = tokens[at]
-            if token in STOP_WORDS:
-                self.counts.stop_words += 1
+            if stop_words and tokens[at] in STOP_WORDS:
+                lemma = self.morphy.lemma(tokens[at])
+                if lemma is not None:
+                    yield from self._named(lemma)
                 at += 1
                 continue
             collocation, length = self._collocation(tokens, at)
             if collocation is not None:
-                self.counts.collocations += 1
-                yield from self._named(collocation)
+                name = lemma_name(collocation)
+                if name is None:
+                    self.counts.unnamed_tokens += 1
+                else:
+                    self.counts.collocations += 1
+                    parts = tokens[at : at + length]
+                    yield name, tuple(n for part in parts for n in self._content(part, None))
                 at += length
                 continue
-            yield from self._single(token)
+            yield from self._content(tokens[at], tokens[at - 1] if at else None)
             at += 1
 
+    def _content(self, token: str, previous: str | None) -> Iterator[str]:
+        """A single token's names: none for a stop word, unless it is a noun after a
+        determiner."""
+        if token in STOP_WORDS and not (previous in DETERMINERS and token in self.nouns):
+            self.counts.stop_words += 1
+            return
+        if token in STOP_WORDS:
+            self.counts.stop_word_nouns += 1
+            yield from self._named(token)
+            return
+        yield from self._single(token)
+
     def _collocation(self, tokens: list[str], at: int) -> tuple[str | None, int]:
-        """The longest multi-word lemma of content words starting at ``at`` (its last word may
-        be inflected), and how many tokens it spans."""
+        """The longest multi-word lemma starting at ``at`` (its last word may be inflected), and
+        how many tokens it spans."""
         found: tuple[str | None, int] = (None, 0)
+        if tokens[at] in STOP_WORDS:  # "out of", "at all": function words, not a lemma's start
+            return found
         prefix = (tokens[at],)
         end = at + 1
-        while prefix in self.prefixes and end < len(tokens) and tokens[end] not in STOP_WORDS:
+        while prefix in self.prefixes and end < len(tokens):
             last = tokens[end]
             for form in (last, *self._inflected(last)):
                 lemma = "_".join((*prefix, form))
@@ -350,6 +411,34 @@ class _GlossReader:
     def _unknown(self, token: str) -> None:
         self.counts.unknown_tokens += 1
         self.unknown[token] += 1
+
+
+def _definition(
+    name: str,
+    synsets: Iterable[tuple[str, str]],
+    reader: _GlossReader,
+    counts: ImportCounts,
+    *,
+    stop_words: bool,
+) -> dict[str, None]:
+    return dict.fromkeys(
+        word
+        for pos, offset in synsets
+        for word in _names_for(name, reader.content_names(pos, offset, stop_words), counts)
+    )
+
+
+def _names_for(name: str, items: Iterable[Item], counts: ImportCounts) -> Iterator[str]:
+    """The names of a gloss's content words in the definition of ``name``: a multi-word lemma
+    that is ``name`` itself gives its parts instead."""
+    for item in items:
+        if isinstance(item, str):
+            yield item
+        elif item[0] == name:
+            counts.collocations_split += 1
+            yield from item[1]
+        else:
+            yield item[0]
 
 
 def wordnet_lexicon_text(imported: WordNetImport, directory: Path) -> str:
