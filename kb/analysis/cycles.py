@@ -43,7 +43,14 @@ def cycles_left(graph: Csr, grounded: np.ndarray, limit: int) -> list[np.ndarray
 
 
 @njit(**_JIT)
-def _cycles_left(out_start, out_nodes, grounded, labels, on_cycle, limit):  # noqa: ANN001, ANN202
+def _cycles_left(
+    out_start: np.ndarray,
+    out_nodes: np.ndarray,
+    grounded: np.ndarray,
+    labels: np.ndarray,
+    on_cycle: np.ndarray,
+    limit: int,
+) -> tuple[np.ndarray, np.ndarray]:
     n = len(out_start) - 1
     covered = np.zeros(n, dtype=np.bool_)
     parent = np.full(n, -1, dtype=np.int64)

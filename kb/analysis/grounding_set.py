@@ -41,7 +41,10 @@ class Budget:
     """How much work each stage may do: counts, never times (except the safety stop)."""
 
     moves: int = 20_000_000
-    """Simulated annealing moves."""
+    """Simulated annealing moves, at most."""
+    moves_per_word: int = 2_000
+    """... and at most this many per word left by the reduction rules (small graphs settle
+    sooner)."""
     temperatures: int = 200
     """Temperature steps the moves are spread over."""
     seed: int = 0
@@ -152,9 +155,10 @@ def grounding_set_of(
         greedy += len(first)
         mask = np.zeros(len(nodes), dtype=bool)
         mask[[local[v] for v in first]] = True
-        if budget.moves > 0:
-            mask = anneal(graph, mask, moves=budget.moves, seed=budget.seed,
-                          moves_per_temperature=budget.moves // max(budget.temperatures, 1))  # fmt: skip
+        moves = min(budget.moves, budget.moves_per_word * len(nodes))
+        if moves > 0:
+            mask = anneal(graph, mask, moves=moves, seed=budget.seed,
+                          moves_per_temperature=moves // max(budget.temperatures, 1))  # fmt: skip
         annealed += int(mask.sum())
         search = _bound(graph, mask, budget, start)
         if search.best is not None:

@@ -57,7 +57,7 @@ def anneal(
 
 
 @njit(**_JIT)
-def _relabel(label, following, head):  # noqa: ANN001, ANN202
+def _relabel(label: np.ndarray, following: np.ndarray, head: int) -> None:
     at = head
     value = 0.0
     while at >= 0:
@@ -67,7 +67,17 @@ def _relabel(label, following, head):  # noqa: ANN001, ANN202
 
 
 @njit(**_JIT)
-def _anneal(out_start, out_nodes, in_start, in_nodes, order, moves, per_temperature, seed, temperature):  # noqa: ANN001, ANN202, C901, PLR0912, PLR0915
+def _anneal(
+    out_start: np.ndarray,
+    out_nodes: np.ndarray,
+    in_start: np.ndarray,
+    in_nodes: np.ndarray,
+    order: np.ndarray,
+    moves: int,
+    per_temperature: int,
+    seed: int,
+    temperature: float,
+) -> np.ndarray:
     np.random.seed(seed)
     n = len(out_start) - 1
     head, tail = n, n + 1  # sentinels around the sequence

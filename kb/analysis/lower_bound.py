@@ -66,7 +66,7 @@ def _quiet_highs() -> Any:
     sys.stdout.flush()
     saved = os.dup(1)
     try:
-        with open(os.devnull, "w") as null:  # noqa: PTH123 - a descriptor, not a file we write
+        with open(os.devnull, "w") as null:
             os.dup2(null.fileno(), 1)
             highs = highspy.Highs()
     finally:

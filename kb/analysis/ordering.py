@@ -48,7 +48,13 @@ def topological_order(graph: Csr, grounded: np.ndarray) -> np.ndarray | None:
 
 
 @njit(**_JIT)
-def _topological_order(out_start, out_nodes, in_start, in_nodes, grounded):  # noqa: ANN001, ANN202
+def _topological_order(
+    out_start: np.ndarray,
+    out_nodes: np.ndarray,
+    in_start: np.ndarray,
+    in_nodes: np.ndarray,
+    grounded: np.ndarray,
+) -> np.ndarray:
     n = len(out_start) - 1
     pending = np.zeros(n, dtype=np.int64)
     for v in range(n):
@@ -79,7 +85,6 @@ def _topological_order(out_start, out_nodes, in_start, in_nodes, grounded):  # n
     return order[:count]
 
 
-
 def drop_redundant(graph: Csr, grounded: np.ndarray, tried: np.ndarray) -> np.ndarray:
     """The ``grounded`` mask without the words no cycle needs, tried in the order of ``tried``.
 
@@ -97,7 +102,15 @@ def drop_redundant(graph: Csr, grounded: np.ndarray, tried: np.ndarray) -> np.nd
 
 
 @njit(**_JIT)
-def _drop_redundant(out_start, out_nodes, in_start, in_nodes, grounded, order, tried):  # noqa: ANN001, ANN202
+def _drop_redundant(
+    out_start: np.ndarray,
+    out_nodes: np.ndarray,
+    in_start: np.ndarray,
+    in_nodes: np.ndarray,
+    grounded: np.ndarray,
+    order: np.ndarray,
+    tried: np.ndarray,
+) -> None:
     n = len(out_start) - 1
     place = np.full(n, np.nan)
     for i in range(len(order)):

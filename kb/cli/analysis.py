@@ -38,7 +38,6 @@ from kb.load import load, load_dictionary
 T = TypeVar("T")
 
 
-
 def budget_options(command: Callable[..., T]) -> Callable[..., T]:
     """The grounding-set search's options, handed to the command as ``budget`` and ``exact``."""
     options = [
@@ -53,8 +52,8 @@ def budget_options(command: Callable[..., T]) -> Callable[..., T]:
         click.option("--moves", type=click.IntRange(min=0), default=DEFAULT_BUDGET.moves,
                      show_default=True, help="Simulated annealing moves (0: the greedy set)."),
         click.option("--rounds", type=click.IntRange(min=0), default=None,
-                     help=f"Integer programs for the lower bound [default: {DEFAULT_BUDGET.rounds}, "
-                     f"{Budget.exact().rounds} with --exact; 0: no bound]."),
+                     help="Integer programs for the lower bound (0: none) [default: "
+                     f"{DEFAULT_BUDGET.rounds}, {Budget.exact().rounds} with --exact]."),
         click.option("--nodes", type=click.IntRange(min=1), default=None,
                      help=f"Branch-and-bound nodes per integer program [default: "
                      f"{DEFAULT_BUDGET.nodes:,}, {Budget.exact().nodes:,} with --exact]."),
@@ -75,6 +74,7 @@ def budget_options(command: Callable[..., T]) -> Callable[..., T]:
     for option in reversed(options):
         wrapper = option(wrapper)
     return wrapper
+
 
 WARNINGS_SHOWN = 20
 """Groups of indistinguishable words printed on stderr; JSON lists them all."""

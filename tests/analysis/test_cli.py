@@ -95,7 +95,7 @@ def test_analyze_dictionary_text_and_plots(runner, write, tmp_path):
     rows = [line.split() for line in result.stdout.splitlines()]
     assert ["core", "3", "33.3%", "1", "component"] in rows
     assert ["satellites", "4", "44.4%", "3", "components"] in rows
-    assert ["grounding", "set", "3", "33.3%", "minimum", "(reduction)"] in rows
+    assert ["grounding", "set", "3", "33.3%", "proven", "minimum", "(reduction)"] in rows
     for name in ("structure", "components", "curriculum"):
         assert (tmp_path / "f" / f"{name}.png").is_file()
 

@@ -9,7 +9,7 @@ import pytest
 
 import kb
 from kb.analysis.dictionary import analyze_dictionary, induced_curriculum
-from kb.analysis.grounding_set import minimum_grounding_set
+from kb.analysis.grounding_set import Budget, minimum_grounding_set
 
 # Edges run from defining word to defined word: "A: [B]" is the edge B -> A.
 DICTIONARY = """
@@ -111,7 +111,7 @@ def test_a_word_that_defines_itself_must_be_grounded():
 @pytest.mark.parametrize("seed", range(12))
 def test_the_exact_solver_finds_the_brute_force_minimum(seed):
     graph = random_dictionary(seed, size=8 + seed % 7, density=0.25)
-    found = analyze_dictionary(graph, time_limit=30)
+    found = analyze_dictionary(graph, exact=True)
     assert found.grounding_set.optimal
     assert found.grounding_set.size == brute_force_minimum(graph)
     assert breaks_every_cycle(graph, found.grounding_set.words)
@@ -120,7 +120,7 @@ def test_the_exact_solver_finds_the_brute_force_minimum(seed):
 @pytest.mark.parametrize("seed", range(12))
 def test_the_heuristic_is_a_grounding_set_above_its_lower_bound(seed):
     graph = random_dictionary(seed, size=8 + seed % 7, density=0.25)
-    heuristic = analyze_dictionary(graph, exact=False).grounding_set
+    heuristic = analyze_dictionary(graph, budget=Budget(rounds=0)).grounding_set
     minimum = brute_force_minimum(graph)
     assert breaks_every_cycle(graph, heuristic.words)
     assert heuristic.lower_bound <= minimum <= heuristic.size
@@ -140,8 +140,8 @@ def test_exact_and_heuristic_agree_where_the_greedy_is_optimal(size, steps):
     # Every cycle winds round the circle, so grounding max(steps) consecutive words is a
     # minimum: the greedy's first word leaves its neighbours to the rules, which finish it.
     graph = circulant(size, steps)
-    exact = minimum_grounding_set(graph, time_limit=30)
-    heuristic = minimum_grounding_set(graph, exact=False)
+    exact = minimum_grounding_set(graph, exact=True)
+    heuristic = minimum_grounding_set(graph, budget=Budget(moves=0, rounds=0))
     assert exact.reduced_words == size  # both solvers had the whole graph to work on
     assert exact.method == "exact"
     assert exact.size == heuristic.size == brute_force_minimum(graph) == max(steps)
@@ -150,7 +150,7 @@ def test_exact_and_heuristic_agree_where_the_greedy_is_optimal(size, steps):
 def test_cycle_constraints_are_added_lazily_until_none_is_left():
     rounds = []
     for size in range(7, 15):
-        found = minimum_grounding_set(circulant(size, (1, 3)), time_limit=30)
+        found = minimum_grounding_set(circulant(size, (1, 3)), exact=True)
         assert found.optimal and found.size == 3
         rounds.append(found.rounds)
     assert max(rounds) >= 2  # some first pools of shortest cycles were not enough
@@ -167,19 +167,20 @@ def test_the_clique_and_edge_rules_solve_complete_dictionaries():
     assert found.method == "reduction" and found.size == 2 + 3 + 5
 
 
-def test_with_no_time_for_the_exact_solver_the_heuristic_reports_a_lower_bound():
+def test_with_no_rounds_for_the_bound_only_the_rules_bound_the_set():
     graph = random_dictionary(3, size=40, density=0.15)
-    found = minimum_grounding_set(graph, time_limit=0)
+    found = minimum_grounding_set(graph, budget=Budget(rounds=0))
     assert found.method == "heuristic" and found.rounds == 0
-    assert 0 < found.lower_bound <= found.size
+    assert found.lower_bound == found.taken_by_rules < found.size
     assert breaks_every_cycle(graph, found.words)
 
 
 def test_the_same_dictionary_gives_the_same_grounding_set():
     graph = random_dictionary(5, size=60, density=0.1)
-    first = minimum_grounding_set(graph, exact=False)
-    again = minimum_grounding_set(graph.copy(), exact=False)
+    first = minimum_grounding_set(graph)
+    again = minimum_grounding_set(graph.copy())
     assert first.words == again.words and first.lower_bound == again.lower_bound
+    assert first.bounds == again.bounds
 
 
 def test_induced_curriculum_of_a_cycle_broken_by_one_word():
