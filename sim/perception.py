@@ -15,7 +15,7 @@ Two senses, both the robot's own:
 - **Weighing by lifting**: the robot grasps and lifts the object (the GRASP program, with
   whatever hand the embodiment has), holds still and reads the force-torque sensor in the
   joint between forearm and hand; it sets the object down, lifts the empty hand, holds still
-  and reads again (the tare). The difference of the two forces is the object's weight.
+  and reads again (the tare). The vertical difference of the two forces is its weight.
 
 The outcome is achieved when every measurement was made: the object seen, lifted and set
 back on the table. What was measured goes into the action's ``measured`` values;
@@ -290,6 +290,8 @@ def perceive(body: Embodiment) -> Program:
         return Outcome(False, f"perceive: cannot set the object down: {put_down.reason}")
     empty = Weigh("weigh the empty hand (tare)", joint)
     yield empty
-    measured["mass"] = float(np.linalg.norm(loaded.force - empty.force)) / GRAVITY
+    # The weight is what the object adds along the vertical: a push of the object against the
+    # forearm (outside the hand) adds horizontal force at the sensor, not weight.
+    measured["mass"] = max(0.0, float(loaded.force[2] - empty.force[2])) / GRAVITY
     features = Features.from_measured(measured)
     return Outcome(True, f"measured {features.describe()}", measured)
