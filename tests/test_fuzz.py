@@ -9,6 +9,7 @@ exception (a ``KeyError``, ``RecursionError``, ``OverflowError``, a safetensors 
 import contextlib
 import hashlib
 import json
+import os
 import random
 import string
 import tempfile
@@ -25,8 +26,11 @@ from groundwork.errors import GroundworkError
 from sim.scene import load_scene
 
 FUZZ = settings(
-    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+    max_examples=int(os.environ.get("GROUNDWORK_FUZZ_EXAMPLES", "60")),
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],
 )
+"""60 examples per format in the fast set; benchmarks/bench_hostile.py asks for many more."""
 
 NUMBERS = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True),

@@ -180,7 +180,7 @@ def test_json_output_never_holds_nan(capsys):
         (["run", "GRASP", "--frames", "{blocker}/frames"], 1, "blocker is a file"),
         (["run", "GRASP", "--trajectory", "{folder}"], 2, "is a directory"),
         (["run", "GRASP", "--seed", "-1"], 2, "-1 is not in the range x>=0"),
-        (["activate", "GRASP", "--checkpoint", "{folder}", "--seed", "-1"], 2, "x>=0"),
+        (["activate", "GRASP", "--checkpoint", "{folder}", "--network-seed", "-1"], 2, "x>=0"),
     ],
 )
 def test_an_output_that_cannot_be_written_is_refused_before_the_work(
