@@ -162,13 +162,14 @@ def run_directory(path: Path, *, force: bool = False, kind: str = "run") -> Iter
     A lock next to ``path`` refuses a second writer at once; an existing ``path`` that holds
     anything is refused unless ``force``, and even then it is replaced only when the new
     directory is complete (its manifest written), so an interrupted run leaves the old one as
-    it was. What interrupted writers left beside ``path`` is cleared under the lock.
+    it was. ``force`` replaces only a run directory (one with a manifest): a directory of other
+    files is never deleted. What interrupted writers left beside ``path`` is cleared under the
+    lock.
     """
     path = Path(path)
-    check_writable(path, directory=True)
+    check_run_output(path, force=force, kind=kind)
     with _locked(path):
-        if not force and _holds_something(path):
-            raise OutputExistsError(path, kind)
+        check_run_output(path, force=force, kind=kind)  # again: another writer may have been
         _remove_leftovers(path)
         staging = path.parent / f".{path.name}.staging-{os.getpid()}"
         try:
@@ -181,6 +182,25 @@ def run_directory(path: Path, *, force: bool = False, kind: str = "run") -> Iter
             _swap(staging, path)
         finally:
             shutil.rmtree(staging, ignore_errors=True)
+
+
+def check_run_output(path: Path, *, force: bool = False, kind: str = "run") -> None:
+    """Refuse now, before any work, a run directory ``run_directory`` would refuse: a place
+    that cannot be written, an existing ``path`` that holds anything (unless ``force``), and,
+    even with ``force``, a directory of other files than a run (it has no manifest), which
+    replacing would delete."""
+    path = Path(path)
+    check_writable(path, directory=True)
+    if not _holds_something(path):
+        return
+    if not force:
+        raise OutputExistsError(path, kind)
+    if not (path / MANIFEST).is_file():
+        raise OutputError(
+            path,
+            f"it holds files that are not a {kind} groundwork wrote (no {MANIFEST}), "
+            "which replacing it would delete; give a new or empty directory",
+        )
 
 
 def check_complete(

@@ -129,20 +129,15 @@ def check_outputs(
 ) -> None:
     """Refuse, before anything runs, outputs that could not be written (a file on the way, a
     directory where a file is meant, no permission) and outputs that exist (unless ``force``):
-    a frames directory that holds anything, a video or trajectory file."""
+    a frames directory that holds anything (even with ``force``, one that holds other files
+    than frames written before), a video or trajectory file."""
     if frames is not None:
-        files.check_writable(frames, directory=True)
+        files.check_run_output(frames, force=force, kind="frames directory")
     for path in (video, trajectory):
         if path is not None:
             files.check_writable(path)
     if force:
         return
-    if (
-        frames is not None
-        and frames.exists()
-        and not (frames.is_dir() and not any(frames.iterdir()))
-    ):
-        raise OutputExistsError(frames, "frames directory")
     for path, kind in ((video, "video"), (trajectory, "trajectory file")):
         if path is not None and path.exists():
             raise OutputExistsError(path, kind)

@@ -159,3 +159,13 @@ def test_writable_places_pass(tmp_path):
     files.check_writable(tmp_path / "new" / "deeper" / "out.csv")
     files.check_writable(tmp_path / "frames", directory=True)
     files.check_writable(files.write_text(tmp_path / "old.csv", "x"))
+
+
+def test_force_never_deletes_a_directory_that_is_not_a_run(tmp_path):
+    documents = tmp_path / "documents"
+    documents.mkdir()
+    (documents / "thesis.tex").write_text("years of work")
+    with pytest.raises(OutputError, match="not a run groundwork wrote"):
+        files.run_directory(documents, force=True).__enter__()
+    assert (documents / "thesis.tex").read_text() == "years of work"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["documents"]

@@ -89,16 +89,28 @@ def test_stop_gives_frames_at_the_camera_rate(runner, tmp_path):
 
 def test_frames_into_a_used_directory_are_refused_unless_forced(runner, tmp_path):
     frames = tmp_path / "frames"
-    frames.mkdir()
-    (frames / "mine.txt").write_text("keep me")
     args = ["run", "STOP", "--frames", str(frames), "--size", "64x48"]
+    assert runner.invoke(cli, args).exit_code == 0
     refused = runner.invoke(cli, args)
     assert refused.exit_code == 2
     assert "exists already" in refused.output and "--force" in refused.output
-    assert (frames / "mine.txt").read_text() == "keep me"
+    (frames / "frame_00000.png").write_bytes(b"old")
     forced = runner.invoke(cli, [*args, "--force"])
     assert forced.exit_code == 0, forced.output
-    assert not (frames / "mine.txt").exists() and len(list(frames.glob("frame_*.png"))) == 11
+    assert len(list(frames.glob("frame_*.png"))) == 11
+    assert (frames / "frame_00000.png").read_bytes() != b"old"
+
+
+def test_force_never_deletes_a_directory_of_other_files(runner, tmp_path):
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    (frames / "mine.txt").write_text("keep me")
+    args = ["run", "STOP", "--frames", str(frames), "--size", "64x48", "--force"]
+    refused = runner.invoke(cli, args)
+    assert refused.exit_code == 1
+    assert "not a frames directory groundwork wrote" in refused.output
+    assert "outcomes achieved" not in refused.output  # refused before the robot ran
+    assert (frames / "mine.txt").read_text() == "keep me"
 
 
 def test_an_existing_video_is_refused_before_anything_runs(runner, tmp_path):
