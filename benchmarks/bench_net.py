@@ -19,6 +19,14 @@ between them). Measured, with ``torch.set_num_threads(1)`` and numba's single-th
 
 Times are the best of ``--repeat`` runs (one run for the long ones); the first call, which
 loads the compiled kernels from numba's cache (or compiles them), is timed apart.
+
+``--part recurrent`` times the recurrent network (issue 10): one seed of the paper's
+curriculum (target < 1 s), 100 seeds batched (target < 20 s), and the cost of an iteration
+against the 2011 kernel's and a plain per-sample torch loop of the same network (``RecurrentNet``,
+teacher-forced, ``optim.SGD``), all in the same run. ``--part command`` times ``kb train
+--seeds 1`` as a user runs it, a whole process (target <= 1 s), beside the bare
+``python -c "import kb"`` of the same run. On a machine shared with other work, every figure
+is the minimum of ``--repeat`` runs.
 """
 
 from __future__ import annotations
@@ -26,6 +34,9 @@ from __future__ import annotations
 import argparse
 import json
 import random
+import subprocess
+import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -137,8 +148,104 @@ def synthetic_lexicon(n_words: int, seed: int = 0) -> kb.KnowledgeBase:
     return kb.loads("\n".join(lines) + "\n")
 
 
+def best(work, repeat: int) -> float:
+    """The least time of ``repeat`` calls of ``work``."""
+    times = []
+    for _ in range(repeat):
+        started = time.perf_counter()
+        work()
+        times.append(time.perf_counter() - started)
+    return min(times)
+
+
+def torch_recurrent_us(config: net.TrainingConfig, iterations: int = 600) -> float:
+    """µs an iteration of the recurrent network trained the textbook way: ``RecurrentNet``
+    unrolled by autograd, one sequence (5 steps, GIVE-long) a pattern, ``optim.SGD``."""
+    from net.recurrent_model import RecurrentNet
+
+    paper = kb.load()
+    model = RecurrentNet(paper.names, [w.name for w in paper.primitives], config)
+    for parameter in model.parameters():
+        torch.nn.init.uniform_(parameter, -config.init_range, config.init_range)
+    sgd = torch.optim.SGD(model.parameters(), lr=config.learning_rate, momentum=config.momentum)
+    rng = np.random.default_rng(0)
+    inputs = torch.eye(len(paper.names), dtype=torch.float64)
+    targets = torch.from_numpy(rng.random((len(paper.names), 5, len(paper.primitives) + 1)))
+    words = rng.integers(0, len(paper.names), iterations).tolist()
+    started = time.perf_counter()
+    for word in words:
+        sgd.zero_grad()
+        target = targets[word][None]
+        output = model(inputs[word][None], 5, target)
+        loss = 0.5 * ((output - target) ** 2).sum()
+        loss.backward()
+        sgd.step()
+    return 1e6 * (time.perf_counter() - started) / iterations
+
+
+def recurrent_part(repeat: int) -> dict[str, object]:
+    """The recurrent network's figures, beside the 2011 kernel's and torch's of the same run."""
+    paper = kb.load()
+    recurrent, mlp = net.TrainingConfig(model="recurrent"), net.TrainingConfig()
+    net.train(paper, recurrent.model_copy(update={"iterations": 10}), seeds=[0])  # load kernels
+    steps = len(paper.levels) * recurrent.iterations
+    one = best(lambda: net.train(paper, recurrent, seeds=[0]), repeat)
+    hundred = best(lambda: net.train(paper, recurrent, seeds=range(100)), 1)
+    mlp_one = best(lambda: net.train(paper, mlp, seeds=[0]), repeat)
+    mlp_hundred = best(lambda: net.train(paper, mlp, seeds=range(100)), 1)
+    torch_us = torch_recurrent_us(recurrent)
+    rows = [
+        ["one seed of the paper's curriculum: s", f"{one:.3f}", "< 1", f"{mlp_one:.3f}"],
+        ["100 seeds batched: s", f"{hundred:.2f}", "< 20", f"{mlp_hundred:.2f}"],
+        [
+            "µs a seed-iteration (100 seeds)",
+            f"{1e6 * hundred / steps / 100:.3f}",
+            "—",
+            f"{1e6 * mlp_hundred / steps / 100:.3f}",
+        ],
+        ["torch per-sample loop: µs an iteration", f"{torch_us:.0f}", "—", "—"],
+        ["speed-up over the torch loop", f"{torch_us / (1e6 * one / steps):,.0f}x", "—", "—"],
+    ]
+    print("\n## The recurrent network (rehearsal, 16 hidden), beside the 2011 kernel\n")
+    print(markdown(["figure", "recurrent", "target", "2011 network"], rows))
+    return {
+        "one_seed_seconds": one,
+        "hundred_seeds_seconds": hundred,
+        "mlp_one_seed_seconds": mlp_one,
+        "mlp_hundred_seeds_seconds": mlp_hundred,
+        "torch_loop_us_per_iteration": torch_us,
+    }
+
+
+def command_part(repeat: int) -> dict[str, object]:
+    """``kb train --seeds 1`` end to end, beside the bare import of kb in the same run."""
+    command = Path(sys.executable).with_name("kb")  # the console script pip installed
+
+    def train() -> None:
+        with tempfile.TemporaryDirectory() as folder:
+            args = [command, "train", "--seeds", "1", "-q", "--out", f"{folder}/run"]
+            subprocess.run(args, check=True, capture_output=True)
+
+    def import_kb() -> None:
+        subprocess.run([sys.executable, "-c", "import kb"], check=True, capture_output=True)
+
+    train()  # the compiled kernels into numba's cache, if they are not there yet
+    seconds = best(train, repeat)
+    floor = best(import_kb, repeat)
+    rows = [["kb train --seeds 1: s", f"{seconds:.2f}", "<= 1", f"{floor:.2f}"]]
+    print("\n## kb train --seeds 1, a whole process\n")
+    print(markdown(["figure", "measured", "target", "python -c 'import kb'"], rows))
+    return {"kb_train_seconds": seconds, "import_kb_seconds": floor}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument(
+        "--part",
+        choices=["all", "mlp", "recurrent", "command"],
+        default="all",
+        help="which figures to measure",
+    )
     parser.add_argument("--seeds", default="1,10,100,1000", help="batch sizes to time")
     parser.add_argument("--sizes", default="14,1000,10000", help="lexicon sizes to time")
     parser.add_argument("--repeat", type=int, default=3, help="runs per short measurement")
@@ -151,6 +258,13 @@ def main() -> None:
     paper, config = kb.load(), net.TrainingConfig()
     levels = len(paper.levels)
     figures: dict[str, object] = {"torch_threads": torch.get_num_threads()}
+    if args.part in ("all", "command"):
+        figures["command"] = command_part(args.repeat)
+    if args.part in ("all", "recurrent"):
+        figures["recurrent"] = recurrent_part(args.repeat)
+    if args.part in ("recurrent", "command"):
+        _write(args.json, figures)
+        return
 
     started = time.perf_counter()
     net.train(paper, net.TrainingConfig(iterations=10), seeds=[0])
@@ -238,9 +352,13 @@ def main() -> None:
     header = ["words", "seconds", "µs an iteration", "s a level (fixed)"]
     header += ["with RMSE curves: s", "naive loop: µs an iteration"]
     print(markdown(header, table))
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(figures, indent=2) + "\n")
+    _write(args.json, figures)
+
+
+def _write(path: Path | None, figures: dict[str, object]) -> None:
+    if path:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(figures, indent=2) + "\n")
 
 
 if __name__ == "__main__":

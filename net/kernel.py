@@ -27,8 +27,14 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 from numba import njit
+
+from groundwork.cache import cache_dir
+
+if not numba.config.CACHE_DIR:  # compiled once into the user's cache, never the source tree
+    numba.config.CACHE_DIR = str(cache_dir() / "numba")
 
 Array = np.ndarray
 State = tuple[np.ndarray, ...]

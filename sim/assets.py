@@ -17,13 +17,13 @@ from __future__ import annotations
 
 import hashlib
 import math
-import os
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 
 from groundwork import files
+from groundwork.cache import cache_dir
 from sim.errors import MissingPackageError, SimError
 
 PREPARATION_VERSION = 2
@@ -32,20 +32,9 @@ PREPARATION_VERSION = 2
 ICUB_MODEL = "iCubGazeboV2_7"
 """The full-body iCub of ``icub-models`` used by default (32 joints, no finger joints)."""
 
-CACHE_VARIABLE = "GROUNDWORK_CACHE"
-"""Environment variable naming the cache directory (else ``$XDG_CACHE_HOME/groundwork``)."""
 
 NEGLIGIBLE_MASS = "1e-4"
 NEGLIGIBLE_INERTIA = "1e-9"
-
-
-def cache_dir() -> Path:
-    """Where prepared files go: ``$GROUNDWORK_CACHE``, else ``$XDG_CACHE_HOME/groundwork``,
-    else ``~/.cache/groundwork``."""
-    if os.environ.get(CACHE_VARIABLE):
-        return Path(os.environ[CACHE_VARIABLE])
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "groundwork"
 
 
 def icub_source(model: str = ICUB_MODEL) -> tuple[Path, Path]:
