@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from groundwork import files
+from groundwork.cache import CACHE_VARIABLE as CACHE_VARIABLE  # the variable sim names
 from groundwork.cache import cache_dir
 from sim.errors import MissingPackageError, SimError
 
