@@ -40,11 +40,25 @@ SETUP_TARGET = 0.3
 """s: ``kb run``'s setup after the first run (issue 14)."""
 
 
-def best(seconds: list[float]) -> float:
-    return min(seconds)
+class Clock:
+    """Wall and CPU seconds of a block (the CPU time of this process, PyBullet DIRECT
+    included, is what a loaded machine does not inflate)."""
+
+    def __enter__(self) -> Clock:
+        self.wall, self.cpu = time.perf_counter(), time.process_time()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.wall = time.perf_counter() - self.wall
+        self.cpu = time.process_time() - self.cpu
 
 
-def setup_before(repeat: int) -> float:
+def best(clocks: list[Clock]) -> tuple[float, float]:
+    """The least wall time and the least CPU time of the runs."""
+    return min(c.wall for c in clocks), min(c.cpu for c in clocks)
+
+
+def setup_before(repeat: int) -> tuple[float, float]:
     """The old setup: the prepared URDF with its full meshes, loaded for robot and twin."""
     source, root = assets.icub_source()
     path = str(
@@ -54,28 +68,28 @@ def setup_before(repeat: int) -> float:
     )
     times = []
     for _ in range(repeat):
-        started = time.perf_counter()
-        clients = [connect(), connect()]
-        with native_output_silenced():
-            for client in clients:
-                client.loadURDF(path, useFixedBase=True, flags=client.URDF_MERGE_FIXED_LINKS)
-        times.append(time.perf_counter() - started)
+        with Clock() as clock:
+            clients = [connect(), connect()]
+            with native_output_silenced():
+                for client in clients:
+                    client.loadURDF(path, useFixedBase=True, flags=client.URDF_MERGE_FIXED_LINKS)
+        times.append(clock)
         for client in clients:
             client.disconnect()
     return best(times)
 
 
-def setup_new(robot: str, repeat: int) -> float:
+def setup_new(robot: str, repeat: int) -> tuple[float, float]:
     times = []
     for _ in range(repeat):
-        started = time.perf_counter()
-        simulator = Simulator(robot)
-        times.append(time.perf_counter() - started)
+        with Clock() as clock:
+            simulator = Simulator(robot)
+        times.append(clock)
         simulator.close()
     return best(times)
 
 
-def setup_first(robot: str) -> float:
+def setup_first(robot: str) -> tuple[float, float]:
     saved = os.environ.get(assets.CACHE_VARIABLE)
     os.environ[assets.CACHE_VARIABLE] = tempfile.mkdtemp()
     try:
@@ -87,14 +101,14 @@ def setup_first(robot: str) -> float:
             os.environ[assets.CACHE_VARIABLE] = saved
 
 
-def setup_reused(robot: str, repeat: int) -> float:
+def setup_reused(robot: str, repeat: int) -> tuple[float, float]:
     with Simulator(robot) as simulator:
         simulator.run([], seed=0)
         times = []
         for seed in range(repeat):
-            started = time.perf_counter()
-            simulator.run([], seed=seed)
-            times.append(time.perf_counter() - started)
+            with Clock() as clock:
+                simulator.run([], seed=seed)
+            times.append(clock)
     return best(times)
 
 
@@ -119,14 +133,21 @@ def main() -> None:
     parser.add_argument("--setup-only", action="store_true")
     args = parser.parse_args()
 
-    print(f"setup of {args.robot} (best of {args.repeat}):")
+    print(f"setup of {args.robot} (best of {args.repeat}; wall and CPU seconds):")
+    rows = [("first run (empty cache)", setup_first(args.robot))]
     if args.robot == "icub":
-        print(f"  before (full meshes, twice)  {setup_before(args.repeat):6.3f} s")
-    print(f"  first run (empty cache)      {setup_first(args.robot):6.3f} s")
+        rows.insert(0, ("before (full meshes, twice)", setup_before(args.repeat)))
     after = setup_new(args.robot, args.repeat)
-    verdict = "meets" if after <= SETUP_TARGET else "misses"
-    print(f"  after the first run          {after:6.3f} s  (target <= {SETUP_TARGET} s: {verdict})")
-    print(f"  reused, per episode          {setup_reused(args.robot, args.repeat):6.3f} s")
+    rows += [
+        ("after the first run", after),
+        ("reused, per episode", setup_reused(args.robot, args.repeat)),
+    ]
+    for label, (wall, cpu) in rows:
+        target = ""
+        if label == "after the first run":
+            verdict = "meets" if wall <= SETUP_TARGET else "misses"
+            target = f"  target <= {SETUP_TARGET} s wall: {verdict}"
+        print(f"  {label:<28} {wall:6.3f} s wall {cpu:6.3f} s CPU{target}")
     if args.setup_only:
         return
 

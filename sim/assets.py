@@ -10,7 +10,9 @@ axes and no Gazebo plugins; the copy is keyed by the source's hash and
 Loading is what a run waits for, so the cache also holds what PyBullet would otherwise compute
 at every load: each collision mesh (up to 60,000 vertices of STL) is replaced by its convex
 hull, computed once (PyBullet collides with the convex hull of a mesh anyway, so the shapes
-are the same), and the kinematic twin, which is never drawn, gets a copy without visuals.
+are the same), visual meshes with more than 1,500 triangles are simplified to about that
+many (quadric edge collapse), and the kinematic twin, which is never drawn, gets a copy without
+visuals.
 """
 
 from __future__ import annotations
@@ -27,12 +29,16 @@ from groundwork.cache import CACHE_VARIABLE as CACHE_VARIABLE  # the variable si
 from groundwork.cache import cache_dir
 from sim.errors import MissingPackageError, SimError
 
-PREPARATION_VERSION = 2
+PREPARATION_VERSION = 4
 """Bump when the preparation changes: cached files of other versions are then ignored."""
 
 ICUB_MODEL = "iCubGazeboV2_7"
 """The full-body iCub of ``icub-models`` used by default (32 joints, no finger joints)."""
 
+
+VISUAL_TRIANGLES = 1500
+"""Most triangles a visual mesh keeps in the cache (iCub's have up to 20,000): loading them is
+most of a run's setup, and frames show the robot a few hundred pixels across."""
 
 NEGLIGIBLE_MASS = "1e-4"
 NEGLIGIBLE_INERTIA = "1e-9"
@@ -53,8 +59,9 @@ def icub_source(model: str = ICUB_MODEL) -> tuple[Path, Path]:
 def prepared_icub_urdf(model: str = ICUB_MODEL, visuals: bool = True) -> Path:
     """The path of ``model``'s URDF prepared for PyBullet, preparing it on first use.
 
-    Collision meshes are their convex hulls (cached beside the URDF); ``visuals=False`` gives
-    the copy without visual meshes (for a kinematic twin, which is never drawn). The file name
+    Collision meshes are their convex hulls and large visual meshes simplified copies (both
+    cached beside the URDF); ``visuals=False`` gives the copy without visual meshes (for a
+    kinematic twin, which is never drawn). The file name
     holds a hash of the source, of where its meshes are and of the preparation version, so an
     upgraded ``icub-models`` or preparation gets a new file; writing goes through a temporary
     file and a rename, so concurrent runs never see a partial file.
@@ -70,7 +77,9 @@ def prepared_icub_urdf(model: str = ICUB_MODEL, visuals: bool = True) -> Path:
         return target
     root = ET.fromstring(prepare_urdf(text.decode(), package_root))
     hull_collisions(root, folder / f"hulls-{key}")
-    if not visuals:
+    if visuals:
+        simplified_visuals(root, folder / f"visuals-{key}")
+    else:
         for link in root.findall("link"):
             for visual in link.findall("visual"):
                 link.remove(visual)
@@ -91,13 +100,66 @@ def hull_collisions(root: ET.Element, folder: Path) -> None:
         mesh.set("filename", str(hull))
 
 
+def simplified_visuals(root: ET.Element, folder: Path) -> None:
+    """Point every STL visual mesh of the URDF tree ``root`` that has more than
+    :data:`VISUAL_TRIANGLES` triangles at a simplified copy in ``folder`` (made once)."""
+    for mesh in [mesh for visual in root.iter("visual") for mesh in visual.iter("mesh")]:
+        filename = mesh.get("filename", "")
+        if not filename.lower().endswith(".stl"):
+            continue
+        simple = folder / Path(filename).name
+        if not simple.is_file():
+            points = read_stl(Path(filename))
+            if len(points) // 3 <= VISUAL_TRIANGLES:
+                continue
+            files.write_bytes(simple, simplified_stl(points, VISUAL_TRIANGLES))
+        mesh.set("filename", str(simple))
+
+
+_STL_RECORD = np.dtype([("normal", "<f4", 3), ("vertices", "<f4", (3, 3)), ("extra", "<u2")])
+
+
 def read_stl(path: Path) -> np.ndarray:
-    """The vertices (n, 3) of the triangles of a binary STL file."""
+    """The vertices (3n, 3) of the n triangles of a binary STL file."""
     data = path.read_bytes()
     count = int(np.frombuffer(data, dtype="<u4", count=1, offset=80)[0])
-    record = np.dtype([("normal", "<f4", 3), ("vertices", "<f4", (3, 3)), ("extra", "<u2")])
-    triangles = np.frombuffer(data, dtype=record, count=count, offset=84)
+    triangles = np.frombuffer(data, dtype=_STL_RECORD, count=count, offset=84)
     return triangles["vertices"].reshape(-1, 3).astype(float)
+
+
+def simplified_stl(points: np.ndarray, triangles: int) -> bytes:
+    """A binary STL of the triangles ``points`` (three rows each) reduced to about
+    ``triangles`` by quadric edge collapse (``fast-simplification``), its outline kept.
+
+    >>> grid = np.stack(np.meshgrid(np.linspace(0, 1, 31), np.linspace(0, 1, 31), [0.0]), -1)
+    >>> grid = grid.reshape(31, 31, 3)
+    >>> quads = [(grid[i, j], grid[i + 1, j], grid[i, j + 1], grid[i + 1, j + 1])
+    ...          for i in range(30) for j in range(30)]
+    >>> points = np.array([v for a, b, c, d in quads for v in (a, b, c, b, d, c)])
+    >>> data = simplified_stl(points, 200)
+    >>> import tempfile
+    >>> path = Path(tempfile.mkdtemp()) / "grid.stl"
+    >>> _ = path.write_bytes(data)
+    >>> simple = read_stl(path)
+    >>> len(points) // 3, len(simple) // 3 <= 220
+    (1800, True)
+    >>> simple.min(axis=0).tolist(), simple.max(axis=0).tolist()
+    ([0.0, 0.0, 0.0], [1.0, 1.0, 0.0])
+    """
+    import fast_simplification
+
+    vertices, index = np.unique(points, axis=0, return_inverse=True)
+    faces = index.reshape(-1, 3).astype(np.int32)
+    vertices, faces = fast_simplification.simplify(
+        vertices.astype(np.float32), faces, target_reduction=1.0 - triangles / len(faces)
+    )
+    corners = vertices[faces]
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    lengths = np.linalg.norm(normals, axis=1, keepdims=True)
+    record = np.zeros(len(faces), dtype=_STL_RECORD)
+    record["vertices"] = corners
+    record["normal"] = normals / np.where(lengths > 0, lengths, 1.0)  # the renderer shades by it
+    return bytes(80) + np.uint32(len(faces)).tobytes() + record.tobytes()
 
 
 def convex_hull_obj(points: np.ndarray) -> str:
