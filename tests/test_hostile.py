@@ -140,24 +140,32 @@ def _weights_elsewhere(d: Path) -> None:
     ],
 )
 def test_a_hostile_checkpoint_is_refused_and_json_output_stays_empty(
-    checkpoint, tmp_path, damage, message
+    runner, checkpoint, tmp_path, damage, message
 ):
+    """In a subprocess with a timeout when the damage is a FIFO (a blocking read fails the test
+    instead of hanging it), in-process otherwise."""
     import shutil
 
     copy = tmp_path / "copy"
     shutil.copytree(checkpoint, copy)
     damage(copy)
-    result = _kb("activate", "ACCEPT", "--checkpoint", str(copy), "--format", "json", cwd=tmp_path)
-    assert result.returncode == 1, result.stderr
-    assert message in result.stderr and "Traceback" not in result.stderr
-    assert result.stdout == ""
+    args = ["activate", "ACCEPT", "--checkpoint", str(copy), "--format", "json"]
+    if damage in (_weights_fifo, _json_fifo):
+        ran = _kb(*args, cwd=tmp_path)
+        status, stdout, stderr = ran.returncode, ran.stdout, ran.stderr
+    else:
+        result = runner.invoke(cli, args)
+        status, stdout, stderr = result.exit_code, result.stdout, result.stderr
+    assert status == 1, stderr
+    assert message in stderr and "Traceback" not in stderr
+    assert stdout == ""
 
 
-def test_a_sound_checkpoint_prints_valid_json(checkpoint, tmp_path):
-    result = _kb(
-        "activate", "ACCEPT", "--checkpoint", str(checkpoint), "--format", "json", cwd=tmp_path
+def test_a_sound_checkpoint_prints_valid_json(runner, checkpoint):
+    result = runner.invoke(
+        cli, ["activate", "ACCEPT", "--checkpoint", str(checkpoint), "--format", "json"]
     )
-    assert result.returncode == 0, result.stderr
+    assert result.exit_code == 0, result.output
     assert json.loads(result.stdout)["word"] == "ACCEPT"
 
 
