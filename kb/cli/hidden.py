@@ -21,7 +21,9 @@ from kb.cli.common import echo_json, format_option, load_base, paths_argument, q
     help="Where to write the PCA plot of the hidden codes after each stage (PNG).",
 )
 @click.option("--force", is_flag=True, help="Overwrite the plot if it exists.")
-@click.option("--seed", type=int, help="The seed the plot shows [default: the first].")
+@click.option(
+    "--network-seed", "seed", type=int, help="The seed the plot shows [default: the first]."
+)
 @click.option("--codes", is_flag=True, help="With --format json, every seed's codes too.")
 @format_option("text", "json")
 @quiet_option
