@@ -63,10 +63,12 @@ DEFAULT_GRID: dict[str, dict[str, object]] = {
     "rehearsal, steps": {"rehearse": True, "combine": "steps"},
     "rehearsal, steps, half-on is on": {"rehearse": True, "combine": "steps", "threshold": 0.25},
     "rehearsal, no bias": {"rehearse": True, "bias": False},
-    "rehearsal, sweeps": {"rehearse": True, "iteration": "sweep", "record_every": 500},
 }
 """The default grid: each open choice varied alone, without and with re-presentation of the
-earlier words (13 readings, 10 training runs)."""
+earlier words (12 readings, 9 training runs). Sweeps are read without re-presentation only:
+BG, where re-presentation changes nothing, already decides their verdict (it ends 3x below
+Table I), and with it they would cost 11 plain runs (``benchmarks/grids/full.yaml`` has
+them)."""
 
 
 @dataclass(frozen=True)

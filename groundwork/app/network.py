@@ -254,9 +254,14 @@ def restart_text(restarts: dict[str, Any]) -> str:
         return "No restarts: every seed is its first attempt."
     return (
         f"Restarts (criterion: {restarts['criterion']}; budget {restarts['budget']} a seed): "
-        f"{restarts['restarts']} restarts of {restarts['restarted_seeds']} seeds; "
-        f"{restarts['still_stuck']} seeds still stuck after the budget."
+        f"{_count(restarts['restarts'], 'restart')} of "
+        f"{_count(restarts['restarted_seeds'], 'seed')}; "
+        f"{_count(restarts['still_stuck'], 'seed')} still stuck after the budget."
     )
+
+
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}{'s' * (n != 1)}"
 
 
 def _replicate(

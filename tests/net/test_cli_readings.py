@@ -45,7 +45,7 @@ def test_replicate_counts_every_restart(runner, tmp_path):
     args = ["replicate", "--seeds", "2", "--first-seed", "22", "--restart-stuck", "2"]
     result = runner.invoke(cli, [*args, "--out", str(out), "-q"])
     assert result.exit_code == 0, result.output
-    assert "1 restarts of 1 seeds; 0 seeds still stuck after the budget" in result.output
+    assert "1 restart of 1 seed; 0 seeds still stuck after the budget" in result.output
     data = json.loads((out / "replication.json").read_text())
     log = data["no-rehearsal"]["restarts"]["log"]
     assert [(r["seed"], r["stage"], r["word"], r["unit"]) for r in log] == [

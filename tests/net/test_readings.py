@@ -7,6 +7,7 @@ import pytest
 import kb
 import net
 from groundwork.yamlread import YamlError
+from kb.load import shipped_lexicon_dir
 from net.readings import CLAIMS, DEFAULT_GRID, describe, grid, judge, load_grid
 from net.stuck import Proportion
 from net.transfer import level_patterns
@@ -122,3 +123,9 @@ def test_a_grid_file_names_readings_and_reports_bad_entries_by_line(tmp_path):
     path.write_text("- rehearse\n")
     with pytest.raises(YamlError, match=r"grid.yaml:1:1: "):
         load_grid(path)
+
+
+def test_the_full_grid_file_is_the_default_grid_and_rehearsed_sweeps():
+    full = load_grid(shipped_lexicon_dir().parent / "benchmarks" / "grids" / "full.yaml")
+    assert [(r.name, r.config) for r in full[:-1]] == [(r.name, r.config) for r in grid()]
+    assert (full[-1].config.rehearse, full[-1].config.iteration) == (True, "sweep")
