@@ -53,6 +53,28 @@ def test_random_dag_lexicons_validate_and_levels_respect_every_edge(lexicon):
         assert len(expansion.sequence) >= len(descriptions[name])
 
 
+def flat(descriptions: dict[str, list[str]], name: str) -> list[str]:
+    """The oracle: a word's flat expansion by plain recursion over the descriptions."""
+    if name not in descriptions:
+        return [name]
+    return [primitive for word in descriptions[name] for primitive in flat(descriptions, word)]
+
+
+@settings(max_examples=150, deadline=None)
+@given(dag_lexicons(), st.booleans())
+def test_counts_sets_trees_and_streams_agree_with_the_flat_expansion(lexicon, reverse):
+    text, _, descriptions = lexicon
+    base = kb.loads(text)
+    names = list(base.names)[::-1] if reverse else list(base.names)  # any order of asking
+    for name in names:
+        sequence = flat(descriptions, name)
+        assert base.expansion_size(name) == len(sequence)
+        assert base.primitive_set(name) == tuple(dict.fromkeys(sequence))
+        assert list(base.sequence(name)) == sequence
+        assert base.expand(name).sequence == tuple(sequence)
+        assert base.tree_size(name) == sum(1 for _ in base.tree(name).walk())
+
+
 YAML_SCALARS = st.one_of(
     st.text(alphabet=string.printable, max_size=12),
     NAMES,
