@@ -238,11 +238,32 @@ def command_part(repeat: int) -> dict[str, object]:
     return {"kb_train_seconds": seconds, "import_kb_seconds": floor}
 
 
+def workers_part(n_seeds: int = 1000) -> dict[str, object]:
+    """``n_seeds`` seeds of the paper's curriculum in one process and shared by two
+    (``--workers 2``), beside the issue's target (10 s); the runs are checked identical."""
+    paper, config = kb.load(), net.TrainingConfig()
+    net.train(paper, config.model_copy(update={"iterations": 10}), seeds=[0])
+    times, runs = {}, {}
+    for workers in (1, 2):
+        started = time.perf_counter()
+        runs[workers] = net.train(paper, config, seeds=range(n_seeds), workers=workers)
+        times[workers] = time.perf_counter() - started
+    same = all(np.array_equal(runs[1].weights[k], runs[2].weights[k]) for k in runs[1].weights)
+    steps = len(paper.levels) * config.iterations * n_seeds
+    rows = [
+        [f"{w} process{'es' * (w > 1)}", f"{t:.1f}", "<= 10", f"{1e6 * t / steps:.3f}"]
+        for w, t in times.items()
+    ]
+    print(f"\n## {n_seeds:,} seeds of the paper's curriculum (identical: {same})\n")
+    print(markdown(["", "seconds", "target", "µs a seed-iteration"], rows))
+    return {"seconds": times, "identical": same}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
         "--part",
-        choices=["all", "mlp", "recurrent", "command"],
+        choices=["all", "mlp", "recurrent", "command", "workers"],
         default="all",
         help="which figures to measure",
     )
@@ -262,7 +283,9 @@ def main() -> None:
         figures["command"] = command_part(args.repeat)
     if args.part in ("all", "recurrent"):
         figures["recurrent"] = recurrent_part(args.repeat)
-    if args.part in ("recurrent", "command"):
+    if args.part in ("all", "workers"):
+        figures["workers"] = workers_part()
+    if args.part in ("recurrent", "command", "workers"):
         _write(args.json, figures)
         return
 

@@ -26,6 +26,7 @@ def train(
     config: TrainingConfig | None = None,
     seeds: Sequence[int] = (0,),
     progress: Progress | None = None,
+    workers: int = 1,
 ) -> TrainingRun:
     """Train one network per seed through the curriculum ``base.levels``, level by level, with
     the architecture ``config.model``.
@@ -46,6 +47,8 @@ def train(
     ('GRASP', 'STOP')
     """
     config = config or TrainingConfig()
+    if workers > 1 and len(seeds) > 1:
+        return _in_processes(base, config, seeds, progress, workers)
     model = architecture(config.model)
     model.check(base, config)
     batch = model.initialise(seeds, base, config)
@@ -100,6 +103,30 @@ def train(
         weights=batch.weights(),
         lengths=sequence_lengths(base),
     )
+
+
+def _in_processes(
+    base: KnowledgeBase,
+    config: TrainingConfig,
+    seeds: Sequence[int],
+    progress: Progress | None,
+    workers: int,
+) -> TrainingRun:
+    """``train`` with the seeds split among ``workers`` processes, joined in order: the same
+    run, bit for bit, since no network depends on the others of its batch. Progress is told
+    as each process finishes its share."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    shares = [list(map(int, share)) for share in np.array_split(list(seeds), workers) if len(share)]
+    total = len(base.levels) * config.iterations
+    with ProcessPoolExecutor(len(shares)) as pool:
+        futures = [pool.submit(train, base, config, share) for share in shares]
+        runs = []
+        for future, share in zip(futures, shares, strict=True):
+            runs.append(future.result())
+            if progress:
+                progress(round(total * len(share) / len(seeds)))
+    return TrainingRun.join(runs)
 
 
 def _presentations(config: TrainingConfig, patterns: int, iterations: int | None = None) -> int:

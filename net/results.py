@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, fields, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -101,6 +102,32 @@ class TrainingRun:
     """The architecture's state dicts, stacked: each array has the seeds along its first axis."""
     lengths: dict[str, int]
     """Every word's expansion length (primitives, repeats included), counted bottom-up."""
+
+    @staticmethod
+    def join(runs: Sequence[TrainingRun]) -> TrainingRun:
+        """Runs of the same lexicon and config over different seeds as one run, their seeds
+        in order (what one batch of all of them gives: seed k of a batch is seed k alone)."""
+        first = runs[0]
+        levels = []
+        for parts in zip(*(run.levels for run in runs), strict=True):
+            joined = {}
+            for spec in fields(LevelResult):
+                values = [getattr(part, spec.name) for part in parts]
+                if spec.name in ("level", "patterns", "iterations"):
+                    continue
+                if isinstance(values[0], tuple):
+                    joined[spec.name] = tuple(map(np.concatenate, zip(*values, strict=True)))
+                else:
+                    joined[spec.name] = np.concatenate(values)
+            levels.append(replace(parts[0], **joined))
+        return replace(
+            first,
+            seeds=tuple(seed for run in runs for seed in run.seeds),
+            levels=tuple(levels),
+            weights={
+                name: np.concatenate([run.weights[name] for run in runs]) for name in first.weights
+            },
+        )
 
     def position(self, seed: int) -> int:
         """Where ``seed`` is along the first axis of every array."""

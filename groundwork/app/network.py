@@ -69,18 +69,20 @@ def train(
     force: bool = False,
     figures: bool = False,
     objects: Catalogue | None = None,
+    workers: int = 1,
     meter: Meter = no_meter,
 ) -> Training:
     """Train ``base`` once per seed and, unless ``out`` is None, write the checkpoints,
     ``summary.json`` and (with ``figures``) the RMSE figures to ``out`` as one run directory
     (refused before training if it holds anything and ``force`` is off). With ``objects``,
-    also the perceptual pathway on that catalogue (``groundwork.app.decide``)."""
+    also the perceptual pathway on that catalogue (``groundwork.app.decide``). ``workers``
+    processes share the seeds, with the same result."""
     writing = files.run_directory(out, force=force, kind="training run") if out else nullcontext()
     with writing as staging:
         total = _iterations(base, config)
         with meter("", total, len(seeds)) as progress:
             started = time.perf_counter()
-            run = net.train(base, config, seeds, progress)
+            run = net.train(base, config, seeds, progress, workers)
             seconds = time.perf_counter() - started
         summary = {**summarise(run), "seconds": round(seconds, 3)}
         perception = None

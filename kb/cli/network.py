@@ -109,6 +109,13 @@ force_option = click.option(
     help="Also train the perceptual pathway on this object catalogue (kb decide uses it).",
 )
 @click.option(
+    "--workers",
+    type=click.IntRange(min=1),
+    default=1,
+    show_default=True,
+    help="Processes to share the seeds among (the result is the same).",
+)
+@click.option(
     "--figures/--no-figures",
     default=False,
     show_default=True,
@@ -125,6 +132,7 @@ def train(
     output_format: str,
     quiet: bool,
     objects: Path | None,
+    workers: int,
     figures: bool,
     **settings: Any,
 ) -> None:
@@ -148,6 +156,7 @@ def train(
         force=force,
         figures=figures,
         objects=catalogue,
+        workers=workers,
         meter=_meter(quiet),
     )
     summary = result.summary

@@ -54,3 +54,16 @@ def test_shuffled_sweeps_are_permutations_and_do_not_depend_on_chunking():
     for start in range(0, 20, 5):
         assert sorted(whole[start : start + 5]) == [0, 1, 2, 3, 4]
     assert len({tuple(whole[s : s + 5]) for s in range(0, 20, 5)}) > 1
+
+
+@pytest.mark.parametrize("model", ["mlp", "recurrent"])
+def test_two_worker_processes_give_the_same_run(four_levels, model):
+    config = net.TrainingConfig(model=model, iterations=500)
+    alone = net.train(four_levels, config, seeds=range(5))
+    shared = net.train(four_levels, config, seeds=range(5), workers=2)
+    assert shared.seeds == alone.seeds
+    for name, weights in alone.weights.items():
+        assert np.array_equal(weights, shared.weights[name])
+    for ours, theirs in zip(alone.levels, shared.levels, strict=True):
+        assert np.array_equal(ours.curves, theirs.curves)
+        assert all(map(np.array_equal, ours.exact_sequence, theirs.exact_sequence))
