@@ -268,3 +268,23 @@ def test_the_recurrent_network_is_trained_activated_and_produces_give_in_order(r
     assert data["sequence"] == ["GRASP", "STOP", "SMILE", "STOP"]  # the expansion's, repeats
     assert data["generated"] == [max(step, key=step.get) for step in data["steps"]][:-1]
     assert data["sequence_exact"] == (data["generated"] == data["sequence"])
+
+
+@pytest.mark.slow
+def test_replicate_puts_the_recurrent_network_beside_the_2011_one(runner, tmp_path):
+    out = tmp_path / "replication"
+    args = ["replicate", "--model", "recurrent", "--seeds", "2", "--out", str(out), "-q"]
+    result = runner.invoke(cli, args)
+    assert result.exit_code == 0, result.output
+    assert "## Each architecture at the end of the curriculum" in result.output
+    table = result.output.split("## Each architecture at the end of the curriculum")[1]
+    rows = [line for line in table.splitlines() if line.startswith("| HG2 | ")]
+    assert [row.split(" | ")[1] for row in rows] == [
+        "no-rehearsal",
+        "rehearsal",
+        "recurrent",
+        "recurrent-no-rehearsal",
+    ]
+    data = json.loads((out / "replication.json").read_text())
+    assert data["recurrent"]["model"] == "recurrent"
+    assert (out / "recurrent" / "seed-1.safetensors").is_file()
