@@ -64,6 +64,9 @@ class Embodiment(ABC):
     """rad/s: the peak joint speed of arm moves."""
     camera_joint: ClassVar[str]
     """The movable joint whose child link carries the robot's camera (PERCEIVE looks with it)."""
+    force_sensor_joint: ClassVar[str | None] = None
+    """The joint whose force-torque sensor PERCEIVE weighs with; None: the joint where the
+    hand meets the arm. Everything below it (and what it holds) weighs on it."""
     camera_mount: ClassVar[tuple[tuple[float, float, float], tuple[float, float, float, float]]]
     """The camera in that link's frame: position and quaternion of a frame whose z is the
     optical axis, x the image's right and y its down."""

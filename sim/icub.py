@@ -65,6 +65,9 @@ class ICub(Embodiment):
     max_speed = 1.2
     # The eyes, in the head: in front at eye height, looking down at the work area.
     camera_joint = "neck_yaw"
+    # Weighing reads the elbow, as iCub's upper-arm force-torque sensor sees the forearm, the
+    # hand and what they hold (a held object may rest against the forearm).
+    force_sensor_joint = "r_elbow"
     camera_mount = ((0.0, 0.1277, 0.1117), (-0.21428, -0.55376, 0.79574, -0.11929))
 
     def __init__(self, world: World, self_collision: bool = False) -> None:
