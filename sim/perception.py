@@ -13,8 +13,8 @@ Two senses, both the robot's own:
   of its outline). Its **colour** is the mean colour of that top face, divided by the gain
   of the lamp above the table (the camera is calibrated to the lamp, not to the object).
 - **Weighing by lifting**: the robot grasps and lifts the object (the GRASP program, with
-  whatever hand the embodiment has), holds still and reads the force-torque sensor in the
-  joint between forearm and hand; it sets the object down, lifts the empty hand, holds still
+  whatever hand the embodiment has), holds still and reads the arm's force-torque sensor
+  (iCub's elbow, the Panda's wrist); it sets the object down, lifts the empty hand, holds still
   and reads again (the tare). The vertical difference of the two forces is its weight.
 
 The outcome is achieved when every measurement was made: the object seen, lifted and set
@@ -251,8 +251,11 @@ def _sensor_force(body: Embodiment, joint: int) -> np.ndarray:
 
 
 def sensor_joint(body: Embodiment) -> int:
-    """The joint where the hand meets the arm: the hand link whose parent is not part of the
-    hand. Everything the hand holds weighs on it."""
+    """The joint of the force sensor: the embodiment's ``force_sensor_joint``, else the joint
+    where the hand meets the arm (the hand link whose parent is not part of the hand).
+    Everything the hand holds weighs on it."""
+    if body.force_sensor_joint is not None:
+        return int(body.movable[body.index[body.force_sensor_joint]])
     hand = set(body.hand_links())
     roots = [
         link for link in sorted(hand) if body.client.getJointInfo(body.body, link)[16] not in hand
