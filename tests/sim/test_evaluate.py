@@ -107,6 +107,7 @@ def test_kb_evaluate_writes_its_reports(runner, tmp_path):
 
 @pytest.mark.slow
 def test_the_report_is_the_same_for_one_worker_and_two_on_ray():
+    pytest.importorskip("ray", reason="Ray is the optional extra '.[cluster]'")
     words = ["GIVE", "SMILE", "PICK"]
     alone = evaluate(kb.load(), words=words, seeds=4, workers=1)
     shared = evaluate(kb.load(), words=words, seeds=4, workers=2)
