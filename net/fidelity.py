@@ -14,18 +14,14 @@ from net.transfer import expected_primitives
 
 def sequence_lengths(base: KnowledgeBase) -> dict[str, int]:
     """How many primitives each word's expansion has, repeats included, counted bottom-up
-    without building a sequence (exact for any depth: Python integers do not overflow).
+    by ``kb`` without building a sequence (``KnowledgeBase.expansion_size``), in curriculum
+    order.
 
     >>> import kb
     >>> sequence_lengths(kb.load())["ACCEPT"]
     4
     """
-    lengths: dict[str, int] = {}
-    for level in base.levels:
-        for name in level.words:
-            word = base[name]
-            lengths[name] = 1 if word.is_primitive else sum(lengths[d] for d in word.description)
-    return lengths
+    return {name: base.expansion_size(name) for level in base.levels for name in level.words}
 
 
 def expected_sequences(base: KnowledgeBase, words: Sequence[str], width: int) -> np.ndarray:
@@ -38,7 +34,7 @@ def expected_sequences(base: KnowledgeBase, words: Sequence[str], width: int) ->
         if lengths[word] > width:
             expected[row, width] = 0  # beyond any output: never equal
             continue
-        sequence = [outputs[name] for name in base.expand(word).sequence]
+        sequence = [outputs[name] for name in base.sequence(word)]
         expected[row, : len(sequence)] = sequence
     return expected
 

@@ -124,5 +124,5 @@ def expected_primitives(base: KnowledgeBase, words: Sequence[str]) -> np.ndarray
     outputs = {word.name: i for i, word in enumerate(base.primitives)}
     expected = np.zeros((len(words), len(outputs)), dtype=bool)
     for row, word in enumerate(words):
-        expected[row, [outputs[name] for name in base.expand(word).primitives]] = True
+        expected[row, [outputs[name] for name in base.primitive_set(word)]] = True
     return expected
