@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from sim.episode import ActionRecord, Episode
-from sim.errors import UnknownMotorProgramError
+from sim.errors import UnknownMotorProgramError, UsageError
 from sim.names import MOTOR_PROGRAM_NAMES
 from sim.robots import ROBOTS
 from sim.scene import Scene
@@ -96,6 +96,10 @@ class Simulator:
         from sim.recording import RealTime, TrajectoryRecorder
 
         scene = scene or self.scene
+        if scene.table != self.scene.table:
+            raise UsageError(
+                "a simulator keeps the table it was built with; build another for this scene"
+            )
         start = object_start(scene, seed)
         self.body.restart(scene, start)
         tracker = TrajectoryRecorder() if trajectory else None

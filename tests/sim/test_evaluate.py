@@ -10,9 +10,9 @@ import pytest
 
 import kb
 from groundwork.app.evaluate import Job, Rate, evaluate, run_jobs
-from groundwork.errors import InputError, MissingPackageError
+from groundwork.errors import InputError, MissingPackageError, UsageError
 from kb.cli import cli
-from sim import Scene, SceneObject, Simulator, simulate
+from sim import Scene, SceneObject, Simulator, Table, simulate
 from sim.scene_ranges import ObjectRanges, SceneRanges, load_scene_ranges
 
 
@@ -26,6 +26,11 @@ def test_an_episode_on_a_reused_world_is_the_episode_of_a_new_world():
     assert reused.actions == fresh.actions
     assert np.array_equal(reused.trajectory.joints, fresh.trajectory.joints)
     assert np.array_equal(reused.trajectory.object, fresh.trajectory.object)
+
+
+def test_a_simulator_refuses_a_scene_with_another_table():
+    with Simulator() as simulator, pytest.raises(UsageError, match="keeps the table"):
+        simulator.run(["stop"], scene=Scene(table=Table(height=0.7)))
 
 
 def _wilson(k, n, z=1.959963984540054):
