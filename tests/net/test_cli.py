@@ -268,6 +268,10 @@ def test_the_recurrent_network_is_trained_activated_and_produces_give_in_order(r
     assert data["sequence"] == ["GRASP", "STOP", "SMILE", "STOP"]  # the expansion's, repeats
     assert data["generated"] == [max(step, key=step.get) for step in data["steps"]][:-1]
     assert data["sequence_exact"] == (data["generated"] == data["sequence"])
+    ran = runner.invoke(cli, ["run", "GIVE", "--checkpoint", str(out), "--format", "json"])
+    assert ran.exit_code == 0, ran.output
+    episode = json.loads(ran.output)
+    assert episode["plan"] == ["GRASP", "PUSH", "RELEASE"]  # the robot grasps before it pushes
 
 
 @pytest.mark.slow
