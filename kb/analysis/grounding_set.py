@@ -40,9 +40,9 @@ Method = Literal["reduction", "exact", "heuristic"]
 class Budget:
     """How much work each stage may do: counts, never times (except the safety stop)."""
 
-    moves: int = 20_000_000
+    moves: int = 40_000_000
     """Simulated annealing moves, at most."""
-    moves_per_word: int = 2_000
+    moves_per_word: int = 4_000
     """... and at most this many per word left by the reduction rules (small graphs settle
     sooner)."""
     temperatures: int = 200

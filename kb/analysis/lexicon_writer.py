@@ -1,12 +1,14 @@
 """Writing lexicon files: a dictionary from the importer, a grounded lexicon from ``kb ground``.
 
-Entries are written one a line in YAML flow style; glosses are JSON strings, which YAML reads as
-double-quoted scalars, so any text survives the round trip.
+Entries are written one a line in YAML flow style; glosses and motor programs are ASCII JSON
+strings, which YAML reads as double-quoted scalars, so any text survives the round trip and none
+can add a key; comment lines lose their line breaks and control characters.
 """
 
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -14,6 +16,10 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     from kb.analysis.dictionary import DictionaryAnalysis
     from kb.model import Lexicon
+
+
+UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\ufeff]")
+"""Characters a comment line or a word list must not hold (line breaks included)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -66,7 +72,7 @@ def lexicon_text(
       HOLD: [GRASP]
     <BLANKLINE>
     """
-    lines = [f"# {line}".rstrip() for line in header]
+    lines = [f"# {UNPRINTABLE.sub(' ', line)}".rstrip() for line in header]
     lines += [f"name: {json.dumps(name)}", f"description: {json.dumps(description)}"]
     for key, sections in (("primitives", primitives), ("words", words)):
         body = [line for section in sections for line in _section_lines(section)]
@@ -85,9 +91,9 @@ def _section_lines(section: Section) -> Iterable[str]:
 
 
 def _value(entry: Entry) -> str:
-    gloss = json.dumps(entry.gloss, ensure_ascii=False) if entry.gloss else None
+    gloss = json.dumps(entry.gloss) if entry.gloss else None
     if entry.is_primitive:
-        motor = entry.motor or "~"
+        motor = json.dumps(entry.motor) if entry.motor else "~"
         return f"{{motor: {motor}, gloss: {gloss}}}" if gloss else motor
     words = f"[{', '.join(entry.description)}]"
     return f"{{is: {words}, gloss: {gloss}}}" if gloss else words

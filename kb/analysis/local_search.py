@@ -23,7 +23,7 @@ from kb.analysis.ordering import Csr, topological_order
 
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
-INITIAL_TEMPERATURE = 0.6
+INITIAL_TEMPERATURE = 1.5
 COOLING = 0.99
 SPACING = 2.0**20
 """Gap between the position labels of neighbouring words after a relabelling."""

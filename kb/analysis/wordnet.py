@@ -34,7 +34,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from kb.analysis.lexicon_writer import Entry, Section, lexicon_text
+from kb.analysis.importers import Imported, Importer, ImportOption, clean_entries
+from kb.analysis.lexicon_writer import Entry
 from kb.analysis.morphy import PARTS_OF_SPEECH, Morphy
 from kb.analysis.stop_words import STOP_WORDS
 from kb.errors import KbError, UsageError
@@ -441,26 +442,51 @@ def _names_for(name: str, items: Iterable[Item], counts: ImportCounts) -> Iterat
             yield item[0]
 
 
-def wordnet_lexicon_text(imported: WordNetImport, directory: Path) -> str:
-    """The dictionary lexicon file: words with no content word in their glosses as primitives
-    with no motor program, every other word with its definition; the counts in the header."""
+def wordnet_dictionary(
+    wordnet_dir: Path = DEFAULT_WORDNET_DIR,
+    senses: Senses = "all",
+    first_clause: bool = False,
+    no_multiword: bool = False,
+) -> Imported:
+    """WordNet 3.0 as a dictionary ready to write (``kb import wordnet``)."""
+    options = GlossOptions(first_clause=first_clause, multiword=not no_multiword)
+    imported = import_wordnet(read_wordnet(wordnet_dir), senses=senses, options=options)
+    entries, warnings = clean_entries(imported.entries)
     counts = imported.counts
-    header = [
-        f"WordNet 3.0 as a dictionary, written by `kb import wordnet` from {directory}.",
-        f"Senses: {imported.senses}; each word is defined by the content words of its glosses",
-        "(rules: kb/analysis/wordnet.py and docs/analysis.md). Counts:",
-        *(f"  {key}: {value}" for key, value in counts.as_json().items() if isinstance(value, int)),
-        f"Lemmas dropped for their name, first {len(counts.unnamed_examples)}: "
-        + ", ".join(counts.unnamed_examples),
-        "Load it with kb.load_dictionary; analyse it with `kb analyze --dictionary`.",
-    ]
-    primitives = [entry for entry in imported.entries if entry.is_primitive]
-    defined = [entry for entry in imported.entries if not entry.is_primitive]
-    return lexicon_text(
+    switches = [f"senses: {senses}", f"first clause only: {first_clause}",
+                f"multi-word lemmas: {not no_multiword}"]  # fmt: skip
+    return Imported(
         name="wordnet-3.0",
         description=f"WordNet 3.0, {counts.words} lemmas defined by their glosses "
-        f"({imported.senses} senses)",
-        header=header,
-        primitives=[Section("no content word in any gloss: grounded directly", primitives)],
-        words=[Section(None, defined)],
+        f"({senses} senses)",
+        entries=entries,
+        counts=counts.as_json(),
+        header=(
+            f"WordNet 3.0 as a dictionary, written by `kb import wordnet` from {wordnet_dir}.",
+            "Each word is defined by the content words of its glosses "
+            "(rules: kb/analysis/wordnet.py and docs/analysis.md); " + ", ".join(switches) + ".",
+            f"Lemmas dropped for their name, first {len(counts.unnamed_examples)}: "
+            + ", ".join(counts.unnamed_examples),
+            "Load it with kb.load_dictionary; analyse it with `kb analyze --dictionary`.",
+        ),
+        warnings=warnings,
     )
+
+
+WORDNET = Importer(
+    name="wordnet",
+    summary="WordNet 3.0: every lemma defined by the content words of its glosses",
+    run=wordnet_dictionary,
+    file_name="wordnet.yaml",
+    options=(
+        ImportOption("wordnet_dir", "The WordNet 3.0 database files (Debian: apt-get install "
+                     "wordnet-base).", default=DEFAULT_WORDNET_DIR, kind="path"),
+        ImportOption("senses", "Define a lemma by the glosses of all its senses, or of the "
+                     "first (most frequent) sense of each part of speech.", default="all",
+                     kind="choice", choices=("all", "first")),
+        ImportOption("first_clause", "Only each gloss up to its first ';' (the published "
+                     "method's definitions).", default=False, kind="flag"),
+        ImportOption("no_multiword", "Take every token alone: no multi-word lemmas "
+                     "(HOT_DOG) in definitions.", default=False, kind="flag"),
+    ),
+)  # fmt: skip

@@ -34,7 +34,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "Grounding depth of a lexicon, or a dictionary's kernel.",
     ),
     "ground": ("kb.cli.analysis:ground", "Write a dictionary as a lexicon on a grounding set."),
-    "import": ("kb.cli.analysis:import_lexicon", "Build a dictionary lexicon from WordNet."),
+    "import": ("kb.cli.analysis:import_lexicon", "Build a dictionary lexicon (WordNet, a table)."),
     "schema": ("kb.cli.schema:schema", "The JSON Schema of lexicon, scene or config files."),
 }
 """Subcommand name -> (``module:attribute`` of its click command, the line ``kb --help`` shows)."""

@@ -13,11 +13,11 @@ from typing import TypeVar
 
 import click
 
+from groundwork.app.analysis import analyse_dictionary, ground_dictionary, import_dictionary
 from groundwork.errors import OutputError
 from kb.analysis.depth import DEFAULT_PRIMITIVES_LIMIT, analyze_lexicon
-from kb.analysis.dictionary import DictionaryAnalysis, analyze_dictionary
 from kb.analysis.grounding_set import DEFAULT_BUDGET, Budget
-from kb.analysis.lexicon_writer import grounded_lexicon_text
+from kb.analysis.importers import IMPORTERS, Importer, ImportOption, importer
 from kb.analysis.report import (
     dictionary_json,
     dictionary_text,
@@ -30,10 +30,9 @@ from kb.cli.common import (
     format_option,
     paths_argument,
     quiet_option,
-    write_text,
 )
 from kb.errors import UsageError
-from kb.load import load, load_dictionary
+from kb.load import load
 
 T = TypeVar("T")
 
@@ -120,6 +119,13 @@ class _Progress:
     type=click.Path(file_okay=False, path_type=Path),
     help="Also draw the figures as PNG files in this directory.",
 )
+@click.option(
+    "--solution",
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="Also write the grounding set here, one word a line (a PACE .gr input: its vertex "
+    "numbers, PACE's output format).",
+)
+@click.option("--force", is_flag=True, help="Replace the --solution file if it exists.")
 @budget_options
 @click.option(
     "--primitives-limit",
@@ -135,6 +141,8 @@ def analyze(
     dictionary: bool,
     output_format: str,
     plots_dir: Path | None,
+    solution: Path | None,
+    force: bool,
     budget: Budget,
     exact: bool,
     primitives_limit: int,
@@ -154,7 +162,12 @@ def analyze(
     if dictionary:
         if not paths:
             raise UsageError("kb analyze --dictionary needs the PATH of a dictionary lexicon")
-        result = _analyze_dictionary(paths, budget, exact, progress)
+        result = progress.run(
+            "analysis",
+            lambda: analyse_dictionary(
+                paths, budget=budget, exact=exact, solution=solution, force=force
+            ),
+        )
         data = dictionary_json(result)
         data["seconds"] = {**progress.seconds, **result.seconds}
         if output_format == "json":
@@ -189,16 +202,6 @@ def analyze(
         _plots(lambda: plot_lexicon(depth, plots_dir), plots_dir, progress, quiet)
 
 
-def _analyze_dictionary(
-    paths: tuple[Path, ...], budget: Budget, exact: bool, progress: _Progress
-) -> DictionaryAnalysis:
-    lexicon, graph = progress.run("loading", lambda: load_dictionary(paths))
-    return progress.run(
-        "analysis",
-        lambda: analyze_dictionary(graph, name=lexicon.name, budget=budget, exact=exact),
-    )
-
-
 def _plots(
     draw: Callable[[], list[Path]], directory: Path, progress: _Progress, quiet: bool
 ) -> None:
@@ -230,12 +233,14 @@ def _plots(
     type=click.Path(dir_okay=False, path_type=Path),
     help="The lexicon file to write.",
 )
+@click.option("--force", is_flag=True, help="Replace OUT if it exists.")
 @budget_options
 @format_option("text", "json")
 @quiet_option
 def ground(
     paths: tuple[Path, ...],
     out: Path,
+    force: bool,
     budget: Budget,
     exact: bool,
     output_format: str,
@@ -247,13 +252,11 @@ def ground(
     `kb validate --no-motors OUT` accepts the lexicon.
     """
     progress = _Progress(quiet)
-    lexicon, graph = progress.run("loading", lambda: load_dictionary(paths))
-    result = progress.run(
-        "analysis",
-        lambda: analyze_dictionary(graph, name=lexicon.name, budget=budget, exact=exact),
+    grounded = progress.run(
+        "grounding",
+        lambda: ground_dictionary(paths, out, budget=budget, exact=exact, force=force),
     )
-    text = progress.run("writing", lambda: grounded_lexicon_text(lexicon, result))
-    write_text(out, text)
+    result = grounded.analysis
     grounding = result.grounding_set
     if output_format == "json":
         echo_json(
@@ -277,55 +280,73 @@ def ground(
 # -- kb import ---------------------------------------------------------------------------------
 
 
-@click.command("import")
-@click.argument("source", type=click.Choice(["wordnet"]))
-@click.option(
-    "--out",
-    "out",
-    required=True,
-    type=click.Path(file_okay=False, path_type=Path),
-    help="Directory to write the dictionary lexicon into (as wordnet.yaml).",
-)
-@click.option(
-    "--wordnet-dir",
-    type=click.Path(file_okay=False, path_type=Path),
-    default=Path("/usr/share/wordnet"),
-    show_default=True,
-    help="The WordNet 3.0 database files (Debian: apt-get install wordnet-base).",
-)
-@click.option(
-    "--senses",
-    type=click.Choice(["all", "first"]),
-    default="all",
-    show_default=True,
-    help="Define a lemma by the glosses of all its senses, or of the first (most frequent) "
-    "sense of each part of speech.",
-)
-@format_option("text", "json")
-@quiet_option
-def import_lexicon(
-    source: str, out: Path, wordnet_dir: Path, senses: str, output_format: str, quiet: bool
-) -> None:
-    """Build a dictionary lexicon from SOURCE (wordnet: WordNet 3.0).
+class _Importers(click.Group):
+    """``kb import NAME``: one subcommand per registered importer, built when asked for."""
 
-    Each lemma becomes a word defined by the content words of its glosses; what was merged,
-    reduced or dropped is counted and printed. Then: kb analyze --dictionary OUT.
-    """
-    from kb.analysis.wordnet import import_wordnet, read_wordnet, wordnet_lexicon_text
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return list(IMPORTERS.names())
 
-    progress = _Progress(quiet)
-    wordnet = progress.run("reading WordNet", lambda: read_wordnet(wordnet_dir))
-    imported = progress.run(
-        "reading glosses",
-        lambda: import_wordnet(wordnet, senses="all" if senses == "all" else "first"),
-    )
-    path = out / "wordnet.yaml"
-    write_text(path, progress.run("writing", lambda: wordnet_lexicon_text(imported, wordnet_dir)))
-    counts = imported.counts.as_json()
-    if output_format == "json":
-        echo_json({"out": str(path), "senses": senses, **counts})
-        return
-    click.echo(f"wrote {path}: {imported.counts.words:,} words")
-    for key, value in counts.items():
-        if isinstance(value, int):
-            click.echo(f"  {key.replace('_', ' '):<22}{value:>10,}")
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command:
+        return _import_command(importer(cmd_name))
+
+
+def _import_command(chosen: Importer) -> click.Command:
+    """The command of one importer: the common options and the importer's own."""
+
+    def run(out: Path, force: bool, output_format: str, quiet: bool, **options: object) -> None:
+        progress = _Progress(quiet)
+        done = progress.run(
+            f"importing ({chosen.name})",
+            lambda: import_dictionary(chosen.name, out, force=force, **options),
+        )
+        for warning in done.warnings:
+            click.echo(f"warning: {warning}", err=True)
+        if output_format == "json":
+            echo_json({"out": str(done.path), **options_json(options), **done.counts,
+                       "warnings": list(done.warnings)})  # fmt: skip
+            return
+        click.echo(f"wrote {done.path}: {done.counts.get('words', 0):,} words")
+        for key, value in done.counts.items():
+            if isinstance(value, int):
+                click.echo(f"  {key.replace('_', ' '):<22}{value:>10,}")
+
+    command = click.Command(
+        chosen.name,
+        callback=run,
+        help=f"Build a dictionary lexicon from {chosen.summary}; writes OUT/{chosen.file_name}. "
+        "Then: kb analyze --dictionary OUT.",
+        params=[
+            click.Option(["--out"], required=True,
+                         type=click.Path(file_okay=False, path_type=Path),
+                         help=f"Directory to write the dictionary lexicon into (as "
+                         f"{chosen.file_name})."),
+            click.Option(["--force"], is_flag=True, help="Replace the lexicon if it exists."),
+            *map(_click_option, chosen.options),
+        ],
+    )  # fmt: skip
+    return quiet_option(format_option("text", "json")(command))
+
+
+def _click_option(option: ImportOption) -> click.Option:
+    flag = "--" + option.name.replace("_", "-")
+    if option.kind == "flag":
+        return click.Option([flag, option.name], is_flag=True, help=option.help)
+    kinds: dict[str, click.ParamType] = {
+        "path": click.Path(path_type=Path),
+        "choice": click.Choice(option.choices),
+        "text": click.STRING,
+    }
+    return click.Option([flag, option.name], type=kinds[option.kind], default=option.default,
+                        required=option.required, show_default=option.default is not None,
+                        help=option.help)  # fmt: skip
+
+
+def options_json(options: dict[str, object]) -> dict[str, object]:
+    return {key: str(value) if isinstance(value, Path) else value for key, value in options.items()}
+
+
+import_lexicon = _Importers(
+    "import",
+    help="Build a dictionary lexicon from another format: NAME is one of the registered "
+    "importers (kb import NAME --help for its options).",
+)

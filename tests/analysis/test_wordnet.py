@@ -5,13 +5,15 @@ import json
 import pytest
 
 import kb
+from kb.analysis.importers import dictionary_lexicon_text
 from kb.analysis.morphy import Morphy
 from kb.analysis.wordnet import (
+    GlossOptions,
     WordNetError,
     import_wordnet,
     lemma_name,
     read_wordnet,
-    wordnet_lexicon_text,
+    wordnet_dictionary,
 )
 from kb.cli import cli
 from kb.errors import UsageError
@@ -101,7 +103,7 @@ def test_first_sense_only_uses_the_first_gloss_of_each_part_of_speech(tmp_path):
 def test_the_written_dictionary_loads_and_round_trips(imported, wordnet_dir, tmp_path):
     path = tmp_path / "out" / "wordnet.yaml"
     path.parent.mkdir()
-    path.write_text(wordnet_lexicon_text(imported, wordnet_dir), encoding="utf-8")
+    path.write_text(dictionary_lexicon_text(wordnet_dictionary(wordnet_dir)), encoding="utf-8")
     lexicon, graph = kb.load_dictionary([path])
     words = {word.name: word for word in lexicon.words}
     assert len(words) == imported.counts.words
@@ -117,9 +119,9 @@ def test_names_that_yaml_would_read_as_other_types_stay_words(tmp_path):
         ("noun", ["no", "yes", "on"], "a null thing"),
         ("noun", ["thing"], "something true"),
     ]
-    imported = import_wordnet(read_wordnet(write_wordnet(tmp_path / "wn", synsets, {})))
     path = tmp_path / "d.yaml"
-    path.write_text(wordnet_lexicon_text(imported, tmp_path), encoding="utf-8")
+    text = dictionary_lexicon_text(wordnet_dictionary(write_wordnet(tmp_path / "wn", synsets, {})))
+    path.write_text(text, encoding="utf-8")
     lexicon, _ = kb.load_dictionary([path])
     words = {word.name: word.description for word in lexicon.words}
     assert words["NO"] == ("NULL", "THING")
@@ -206,3 +208,78 @@ def test_a_synset_missing_from_the_data_file_is_reported(wordnet_dir):
     data.write_text("".join(line for line in lines if "| make the sound of a dog" not in line))
     with pytest.raises(WordNetError, match=r"BARK has synset .* not in data\.verb"):
         import_wordnet(read_wordnet(wordnet_dir))
+
+
+def test_a_multiword_lemma_that_is_the_word_itself_falls_back_to_its_parts(tmp_path):
+    synsets = [
+        ("noun", ["young_woman"], "a young woman"),
+        ("noun", ["woman"], "an adult female person"),
+        ("adj", ["young", "adult", "female"], "young"),
+        ("noun", ["person"], "a human"),
+        ("noun", ["human"], "a person"),
+    ]
+    imported = import_wordnet(read_wordnet(write_wordnet(tmp_path / "wn", synsets, {})))
+    assert definition(imported, "YOUNG_WOMAN") == ("YOUNG", "WOMAN")
+    assert imported.counts.collocations_split == 1
+
+
+def test_stop_words_that_carry_meaning_are_kept(tmp_path):
+    synsets = [
+        ("noun", ["centare"], "a centare is 1/100th of an are"),
+        ("noun", ["are"], "a unit of area"),
+        ("adv", ["involuntarily"], "against your will"),
+        ("noun", ["will"], "the capability of choice"),
+        ("verb", ["loiter"], "be about"),
+        ("verb", ["be"], "have the quality of being"),
+        ("adv", ["about"], "in the area"),
+        ("noun", ["unit", "area", "capability", "choice", "quality"], "a unit"),
+    ]
+    imported = import_wordnet(read_wordnet(write_wordnet(tmp_path / "wn", synsets, {})))
+    assert definition(imported, "CENTARE") == ("ARE",)  # "an are": a noun after a determiner
+    assert definition(imported, "INVOLUNTARILY") == ("WILL",)
+    # nothing but stop words: those that are lemmas define it rather than leave it undefined
+    assert definition(imported, "LOITER") == ("BE", "ABOUT")
+    assert imported.counts.stop_word_definitions == 1
+    # elsewhere stop words still go: "a unit of area" is UNIT and AREA
+    assert definition(imported, "ARE") == ("UNIT", "AREA")
+
+
+def test_first_clause_and_no_multiword_switches(wordnet_dir):
+    wordnet = read_wordnet(wordnet_dir)
+    every = import_wordnet(wordnet)
+    first = import_wordnet(wordnet, options=GlossOptions(first_clause=True))
+    single = import_wordnet(wordnet, options=GlossOptions(multiword=False))
+    assert "HOT_DOG" in definition(every, "SAUSAGE")
+    assert definition(first, "SAUSAGE") == ("MINCE", "MEAT", "CASING")
+    assert "HOT_DOG" not in definition(single, "SAUSAGE")
+    assert {"HOT", "DOG"} <= set(definition(single, "SAUSAGE"))
+    assert single.counts.collocations == 0 < every.counts.collocations
+
+
+def test_kb_import_refuses_to_overwrite_without_force(runner, wordnet_dir, tmp_path):
+    out = tmp_path / "dictionary"
+    args = ["import", "wordnet", "--wordnet-dir", str(wordnet_dir), "--out", str(out)]
+    assert runner.invoke(cli, args).exit_code == 0
+    (out / "wordnet.yaml").write_text("mine", encoding="utf-8")
+    result = runner.invoke(cli, args)
+    assert result.exit_code == 2 and "--force" in result.output
+    assert (out / "wordnet.yaml").read_text(encoding="utf-8") == "mine"
+    assert runner.invoke(cli, [*args, "--force"]).exit_code == 0
+    kb.load_dictionary([out])
+
+
+def test_a_hostile_database_directory_name_and_lemmas_still_give_a_file_we_read(tmp_path):
+    synsets = [
+        ("noun", ["x" * 1100], "a very long lemma"),
+        ("noun", ["lemma"], "a word with a gloss\u0001 holding \x85 controls\u2028"),
+        ("noun", ["word"], "a lemma"),
+    ]
+    directory = write_wordnet(tmp_path / "wn\nwords:\n  EVIL: [WORD]", synsets, {})
+    imported = wordnet_dictionary(directory)
+    assert any("longer than" in warning for warning in imported.warnings)
+    assert any("control characters" in warning for warning in imported.warnings)
+    path = tmp_path / "d.yaml"
+    path.write_text(dictionary_lexicon_text(imported), encoding="utf-8")
+    lexicon, _ = kb.load_dictionary([path])
+    names = {word.name for word in lexicon.words}
+    assert "EVIL" not in names and "LEMMA" in names and "X" * 1100 not in names

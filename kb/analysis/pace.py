@@ -1,0 +1,71 @@
+"""The directed feedback vertex set format of the PACE 2022 challenge, so that the grounding-set
+solver runs on PACE's instances and its answers can be checked by PACE's verifier.
+
+Input (``.gr``, METIS-style): lines starting with ``%`` are comments; the first other line is
+``n m t`` (vertices, edges, ``t`` = 0); then line ``i`` (``1 ≤ i ≤ n``) lists the vertices
+vertex ``i`` has an edge to, separated by spaces (an empty line: none). Output: the vertices of
+the set, one per line. Vertices are named by their numbers (``"1"``, ``"2"``, …).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from pathlib import Path
+
+import networkx as nx
+
+from groundwork import files
+from groundwork.errors import InputError
+
+SUFFIX = ".gr"
+
+
+def read_pace(path: Path) -> nx.DiGraph:
+    """The graph of a PACE 2022 ``.gr`` file; a malformed one is an ``InputError`` naming the
+    line.
+
+    >>> import tempfile
+    >>> path = Path(tempfile.mkdtemp()) / "triangle.gr"
+    >>> _ = files.write_text(path, "% a 3-cycle\\n3 3 0\\n2\\n3\\n1\\n")
+    >>> sorted(read_pace(path).edges)
+    [('1', '2'), ('2', '3'), ('3', '1')]
+    """
+    lines = [
+        (number, line.split())
+        for number, line in enumerate(files.read_text(path).splitlines(), 1)
+        if not line.startswith("%")
+    ]
+    if not lines:
+        raise InputError(path, "no header line 'n m t'", line=1)
+    header_line, header = lines[0]
+    if len(header) != 3 or not all(field.isdigit() for field in header):
+        raise InputError(path, "the header must be 'n m t' (three numbers)", line=header_line)
+    size, edges = int(header[0]), int(header[1])
+    rows = lines[1:]
+    while len(rows) > size and not rows[-1][1]:  # blank lines after the last vertex
+        rows.pop()
+    if len(rows) != size:
+        where = rows[-1][0] if rows else header_line
+        raise InputError(path, f"the header says {size} vertices, the file lists {len(rows)}",
+                         line=where)  # fmt: skip
+    graph = nx.DiGraph()
+    graph.add_nodes_from(str(v) for v in range(1, size + 1))
+    for vertex, (number, fields) in enumerate(rows, 1):
+        for field in fields:
+            if not field.isdigit() or not 1 <= int(field) <= size:
+                raise InputError(path, f"{field!r} is not a vertex (1 to {size})", line=number)
+            graph.add_edge(str(vertex), str(int(field)))
+    if graph.number_of_edges() != edges:
+        raise InputError(path, f"the header says {edges} edges, the file has "
+                         f"{graph.number_of_edges()} distinct ones", line=header_line)  # fmt: skip
+    return graph
+
+
+def pace_solution(words: Iterable[str]) -> str:
+    """A set of vertices in PACE's output format: one number a line, in increasing order.
+
+    >>> print(pace_solution(["3", "10"]), end="")
+    3
+    10
+    """
+    return "".join(f"{vertex}\n" for vertex in sorted(words, key=int))

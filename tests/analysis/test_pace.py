@@ -1,0 +1,87 @@
+"""PACE 2022 instances (directed feedback vertex set): read, solved to a brute-force-proved
+optimum, and answered in PACE's output format."""
+
+import itertools
+import json
+
+import networkx as nx
+import numpy as np
+import pytest
+
+from groundwork.errors import InputError
+from kb.analysis.pace import read_pace
+from kb.cli import cli
+
+
+def pace_text(graph: nx.DiGraph, size: int) -> str:
+    """A graph on vertices 1..size in the .gr format, with a comment."""
+    rows = [" ".join(str(w) for w in sorted(graph.successors(v))) for v in range(1, size + 1)]
+    return "\n".join(["% random instance", f"{size} {graph.number_of_edges()} 0", *rows]) + "\n"
+
+
+def random_instance(seed: int, size: int, density: float) -> nx.DiGraph:
+    rng = np.random.default_rng(seed)
+    graph = nx.DiGraph()
+    graph.add_nodes_from(range(1, size + 1))
+    graph.add_edges_from((u, v) for u in range(1, size + 1) for v in range(1, size + 1)
+                         if rng.random() < density)  # fmt: skip
+    return graph
+
+
+def minimum_dfvs(graph: nx.DiGraph) -> int:
+    for size in range(len(graph) + 1):
+        for chosen in itertools.combinations(graph, size):
+            if nx.is_directed_acyclic_graph(graph.subgraph(set(graph) - set(chosen))):
+                return size
+    raise AssertionError("unreachable")
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_a_pace_instance_is_solved_to_its_brute_force_optimum(runner, tmp_path, seed):
+    size = 9 + seed % 5
+    graph = random_instance(seed, size, density=0.3)
+    path = tmp_path / f"instance-{seed}.gr"
+    path.write_text(pace_text(graph, size), encoding="utf-8")
+    solution = tmp_path / "solution.txt"
+    result = runner.invoke(cli, ["analyze", "--dictionary", str(path), "--exact", "--format",
+                                 "json", "--solution", str(solution)])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    chosen = [int(line) for line in solution.read_text().splitlines()]
+    assert chosen == sorted(chosen)
+    assert nx.is_directed_acyclic_graph(graph.subgraph(set(graph) - set(chosen)))
+    assert len(chosen) == minimum_dfvs(graph) == data["grounding_set"]["feedback"]
+    assert data["grounding_set"]["optimal"] is True
+
+
+def test_the_solution_file_is_not_replaced_without_force(runner, tmp_path):
+    path = tmp_path / "cycle.gr"
+    path.write_text("2 2 0\n2\n1\n", encoding="utf-8")
+    solution = tmp_path / "out.txt"
+    solution.write_text("keep\n", encoding="utf-8")
+    args = ["analyze", "--dictionary", str(path), "--solution", str(solution)]
+    result = runner.invoke(cli, args)
+    assert result.exit_code == 2 and "--force" in result.output
+    assert solution.read_text() == "keep\n"
+    assert runner.invoke(cli, [*args, "--force"]).exit_code == 0
+    assert solution.read_text() in ("1\n", "2\n")
+
+
+@pytest.mark.parametrize(
+    ("text", "problem"),
+    [
+        ("", "no header"),
+        ("3 x 0\n", "three numbers"),
+        ("3 1 0\n2\n", "says 3 vertices"),
+        ("2 1 0\n3\n\n", "not a vertex"),
+        ("2 5 0\n2\n1\n", "says 5 edges"),
+    ],
+)
+def test_a_malformed_instance_names_the_problem_and_line(tmp_path, runner, text, problem):
+    path = tmp_path / "bad.gr"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(InputError, match=problem):
+        read_pace(path)
+    result = runner.invoke(cli, ["analyze", "--dictionary", str(path)])
+    assert result.exit_code == 1 and str(path) in result.output
+    assert "Traceback" not in result.output
