@@ -2,14 +2,17 @@
 
     apt-get install -y wordnet-base                  # the database, in /usr/share/wordnet
     python benchmarks/bench_analysis.py              # import, analyse, ground, analyse again
-    python benchmarks/bench_analysis.py --senses first --time-limit 60 --out results.json
+    python benchmarks/bench_analysis.py --senses first --exact --out results.json
+    python benchmarks/bench_analysis.py --ablation   # kernel and greedy set per importer switch
 
 Every step runs as a user runs it, the ``kb`` command in a fresh process, timed from outside:
 
 1. ``kb import wordnet --out DIR``: the dictionary lexicon, with what the importer counted;
-2. ``kb analyze --dictionary DIR --format json``: kernel, core, satellites, grounding set and
-   its lower bound, with the time of each step inside (loading, kernel, core, grounding set,
-   curriculum). Target (issue 5): under 60 s, the grounding set within its default budget;
+2. ``kb analyze --dictionary DIR --format json`` (``--repeat`` times, 2 by default): kernel,
+   core, satellites, grounding set and its lower bound, with the time of each step inside and
+   the CPU time of the process. Targets (issue 13), all senses: set <= 4,450, bound >= 4,000,
+   the same on every run, <= 120 s on one core (CPU time: wall time on a loaded machine is
+   longer); first senses with ``--exact``: proved minimum, or the gap, within 10 minutes;
 3. ``kb ground --dictionary DIR --out grounded.yaml``, then ``kb validate --no-motors`` on it;
 4. ``kb analyze grounded.yaml --format json``: the grounding depth of every word of the
    lexicon that the grounding set makes of WordNet.
@@ -22,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import resource
 import subprocess
 import sys
 import tempfile
@@ -33,14 +37,23 @@ KB = [sys.executable, "-c", "from kb.cli import main; main()"]
 
 def run(args: list[str]) -> tuple[float, str]:
     """Run ``kb ARGS`` in a fresh process; its wall time and standard output."""
+    seconds, _, out = run_timed(args)
+    return seconds, out
+
+
+def run_timed(args: list[str]) -> tuple[float, float, str]:
+    """Run ``kb ARGS`` in a fresh process; its wall time, CPU time and standard output."""
     start = time.perf_counter()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     done = subprocess.run(
         [*KB, *args], capture_output=True, text=True, check=False, stdin=subprocess.DEVNULL
     )
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     seconds = time.perf_counter() - start
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     if done.returncode != 0:
         sys.exit(f"kb {' '.join(args)} failed ({done.returncode}):\n{done.stderr}")
-    return seconds, done.stdout
+    return seconds, cpu, done.stdout
 
 
 def share(part: int, whole: int) -> str:
@@ -51,7 +64,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--wordnet-dir", type=Path, default=Path("/usr/share/wordnet"))
     parser.add_argument("--senses", choices=["all", "first"], default="all")
-    parser.add_argument("--time-limit", type=float, default=None, help="kb's default if unset")
+    parser.add_argument("--exact", action="store_true", help="kb analyze --exact")
+    parser.add_argument("--repeat", type=int, default=2, help="runs of kb analyze (identical?)")
+    parser.add_argument(
+        "--ablation",
+        action="store_true",
+        help="only the importer switches' kernels and greedy sets",
+    )
     parser.add_argument("--workdir", type=Path, help="keep the lexicons here (default: temp)")
     parser.add_argument("--out", type=Path, help="write every figure as JSON here")
     args = parser.parse_args()
@@ -59,7 +78,7 @@ def main() -> None:
         sys.exit(f"no WordNet database in {args.wordnet_dir}: apt-get install -y wordnet-base")
     with tempfile.TemporaryDirectory() as temporary:
         work = args.workdir or Path(temporary)
-        results = bench(work, args)
+        results = ablation(work, args) if args.ablation else bench(work, args)
     if args.out:
         args.out.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
         print(f"wrote {args.out}")
@@ -67,7 +86,7 @@ def main() -> None:
 
 def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
     dictionary = work / "wordnet"
-    limit = [] if args.time_limit is None else ["--time-limit", str(args.time_limit)]
+    limit = ["--exact"] if args.exact else []
     import_seconds, out = run(
         ["import", "wordnet", "--wordnet-dir", str(args.wordnet_dir), "--senses", args.senses,
          "--out", str(dictionary), "--format", "json", "--quiet"]
@@ -81,20 +100,33 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
                 "collocations", "inflections_reduced", "unknown_tokens"):  # fmt: skip
         print(f"    {key:<22}{counts[key]:>10,}")
 
-    analyze_seconds, out = run(["analyze", "--dictionary", str(dictionary), "--format", "json",
-                                "--quiet", *limit])  # fmt: skip
-    analysis = json.loads(out)
+    runs = [run_timed(["analyze", "--dictionary", str(dictionary), "--format", "json",
+                       "--quiet", *limit]) for _ in range(max(args.repeat, 1))]  # fmt: skip
+    analyses = [json.loads(out) for _, _, out in runs]
+    analysis = analyses[0]
+    analyze_seconds, analyze_cpu = runs[0][0], runs[0][1]
+    same = all(a["grounding_set"] == analysis["grounding_set"] | {"seconds": a["grounding_set"][
+        "seconds"]} for a in analyses)  # fmt: skip
     words = analysis["words"]
     grounding = analysis["grounding_set"]
-    print(f"kb analyze --dictionary: {analyze_seconds:.1f} s (target < 60 s)")
+    print(f"kb analyze --dictionary{' --exact' if args.exact else ''}: {analyze_seconds:.1f} s "
+          f"wall, {analyze_cpu:.1f} s CPU (target <= 120 s on one core"
+          f"{'; 600 s with --exact' if args.exact else ''}); {len(runs)} runs, identical set and "
+          f"bound: {'yes' if same else 'NO'}")  # fmt: skip
     print(f"    words          {words:>8,}")
     print(f"    kernel         {share(analysis['kernel']['size'], words)}")
     for part in ("core", "satellites"):
         print(f"    {part:<15}{share(analysis[part]['size'], words)}  "
               f"({analysis[part]['components']:,} components)")  # fmt: skip
-    print(f"    grounding set  {share(grounding['size'], words)}  ({grounding['method']}, "
-          f"lower bound {grounding['lower_bound']:,}, gap "
-          f"{grounding['size'] - grounding['lower_bound']:,})")  # fmt: skip
+    print(
+        f"    grounding set  {share(grounding['size'], words)}  ({grounding['method']}, "
+        f"lower bound {grounding['lower_bound']:,}, gap "
+        f"{grounding['size'] - grounding['lower_bound']:,}, proven minimum: "
+        f"{grounding['optimal']})  targets (all senses): set <= 4,450, bound >= 4,000"
+    )
+    print(f"    greedy {grounding['greedy']:,} -> annealed {grounding['annealed']:,} -> "
+          f"{grounding['redundant']:,} redundant words removed; bound by round "
+          f"{grounding['bounds']}; safety stop hit: {grounding['hit_time_limit']}")  # fmt: skip
     print(f"    largest strongly connected component {analysis['largest_component']:,}; "
           f"reduction rules leave {grounding['reduced_words']:,} words, "
           f"{grounding['reduced_edges']:,} edges; {grounding['rounds']} integer programs, "
@@ -122,6 +154,9 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
         "import": {"seconds": import_seconds, "bytes": size, **counts},
         "analyze_dictionary": {
             "seconds": analyze_seconds,
+            "cpu_seconds": analyze_cpu,
+            "runs": len(runs),
+            "identical": same,
             "steps": analysis["seconds"],
             "words": words,
             **{p: analysis[p]["size"] for p in ("undefined", "kernel", "core", "satellites")},
@@ -134,6 +169,30 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
         "ground": {"seconds": ground_seconds, "validate_seconds": validate_seconds},
         "analyze_grounded": {"seconds": depth_seconds, "levels": len(depth["levels"])},
     }
+
+
+def ablation(work: Path, args: argparse.Namespace) -> dict[str, object]:
+    """The kernel, and the greedy set, of WordNet under each of the importer's switches."""
+    switches = {"default": [], "--first-clause": ["--first-clause"],
+                "--no-multiword": ["--no-multiword"],
+                "both": ["--first-clause", "--no-multiword"]}  # fmt: skip
+    results: dict[str, object] = {}
+    print(f"senses: {args.senses}")
+    print(f"{'switches':<16}{'edges':>11}{'kernel':>9}{'share':>8}{'greedy set':>12}")
+    for label, extra in switches.items():
+        out = work / label.strip("-")
+        _, imported = run(["import", "wordnet", "--wordnet-dir", str(args.wordnet_dir),
+                           "--senses", args.senses, "--out", str(out), "--format", "json",
+                           "--quiet", "--force", *extra])  # fmt: skip
+        _, analysed = run(["analyze", "--dictionary", str(out), "--format", "json", "--quiet",
+                           "--moves", "0", "--rounds", "0"])  # fmt: skip
+        data, counts = json.loads(analysed), json.loads(imported)
+        kernel, grounding = data["kernel"], data["grounding_set"]
+        print(f"{label:<16}{counts['edges']:>11,}{kernel['size']:>9,}"
+              f"{100 * kernel['share']:>7.1f}%{grounding['size']:>12,}")  # fmt: skip
+        results[label] = {"edges": counts["edges"], "kernel": kernel["size"],
+                          "greedy": grounding["size"]}  # fmt: skip
+    return results
 
 
 if __name__ == "__main__":

@@ -141,7 +141,8 @@ def test_lexicons_raise_only_our_errors(text):
     )
 )
 def test_wordnet_files_raise_only_our_errors(lines):
-    from kb.analysis.wordnet import import_wordnet, read_wordnet, wordnet_lexicon_text
+    from kb.analysis.importers import dictionary_lexicon_text
+    from kb.analysis.wordnet import wordnet_dictionary
 
     with tempfile.TemporaryDirectory() as folder:
         directory = Path(folder)
@@ -149,8 +150,7 @@ def test_wordnet_files_raise_only_our_errors(lines):
             (directory / f"index.{pos}").write_text("\n".join(lines), encoding="utf-8")
             (directory / f"data.{pos}").write_text("\n".join(reversed(lines)), encoding="utf-8")
         try:
-            imported = import_wordnet(read_wordnet(directory))
-            kb.loads(wordnet_lexicon_text(imported, directory))
+            kb.loads(dictionary_lexicon_text(wordnet_dictionary(directory)))
         except GroundworkError:
             pass
 
