@@ -149,10 +149,8 @@ def test_wordnet_files_raise_only_our_errors(lines):
         for pos in ("noun", "verb", "adj", "adv"):
             (directory / f"index.{pos}").write_text("\n".join(lines), encoding="utf-8")
             (directory / f"data.{pos}").write_text("\n".join(reversed(lines)), encoding="utf-8")
-        try:
+        with contextlib.suppress(GroundworkError):
             kb.loads(dictionary_lexicon_text(wordnet_dictionary(directory)))
-        except GroundworkError:
-            pass
 
 
 @pytest.fixture(scope="module")
