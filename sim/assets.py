@@ -13,6 +13,12 @@ hull, computed once (PyBullet collides with the convex hull of a mesh anyway, so
 are the same), visual meshes with more than 1,500 triangles are simplified to about that
 many (quadric edge collapse), and the kinematic twin, which is never drawn, gets a copy without
 visuals.
+
+The full-body models have no finger joints (each hand is one rigid mesh). The iCub hand of
+``icub-models`` that has them, ``left_hand_mk3`` (11 joints: thumb opposition and rotation,
+index adduction, flexion of each finger's two phalanges), is a left hand; :func:`mirror_hand`
+mirrors it into a right hand (its meshes mirrored into the cache too) and :func:`graft_hand`
+puts it in place of the right hand's rigid mesh, palm on palm.
 """
 
 from __future__ import annotations
@@ -29,12 +35,30 @@ from groundwork.cache import CACHE_VARIABLE as CACHE_VARIABLE  # the variable si
 from groundwork.cache import cache_dir
 from sim.errors import MissingPackageError, SimError
 
-PREPARATION_VERSION = 4
+PREPARATION_VERSION = 5
 """Bump when the preparation changes: cached files of other versions are then ignored."""
 
 ICUB_MODEL = "iCubGazeboV2_7"
 """The full-body iCub of ``icub-models`` used by default (32 joints, no finger joints)."""
 
+HAND_MODEL = "left_hand_mk3"
+"""The iCub hand of ``icub-models`` with finger joints, grafted (mirrored) onto the right arm."""
+
+HAND_PARENT = "r_hand"
+"""The link of the full-body model the grafted hand is fixed to (its rigid mesh is dropped)."""
+
+PALM_TO_DH = ((0.02, 0.0, 0.007), (math.pi, 0.0, 0.0))
+"""The grafted palm's frame in iCub's palm frame ``r_hand_dh_frame`` (xyz, rpy): its fingers
+along the palm frame's x, its palm facing the palm frame's z, the wrist end of its palm where
+the rigid hand's was and its palm surface 1 cm out, as the rigid hand's."""
+
+DH_IN_PARENT = (
+    (-0.05765429784284365, -0.0055568, 0.013693832308330513),
+    (-1.5707963267948963, -0.2617993198271562, 3.141592653589793),
+)
+"""iCub's palm frame ``r_hand_dh_frame`` in the ``r_hand`` link frame (xyz, rpy), from the URDF."""
+
+HAND_COLOURS = {"palm": "0.9 0.9 0.9 1", "finger": "0.35 0.35 0.38 1"}
 
 VISUAL_TRIANGLES = 1500
 """Most triangles a visual mesh keeps in the cache (iCub's have up to 20,000): loading them is
@@ -57,25 +81,34 @@ def icub_source(model: str = ICUB_MODEL) -> tuple[Path, Path]:
 
 
 def prepared_icub_urdf(model: str = ICUB_MODEL, visuals: bool = True) -> Path:
-    """The path of ``model``'s URDF prepared for PyBullet, preparing it on first use.
+    """The path of ``model``'s URDF prepared for PyBullet, with the fingered right hand of
+    :func:`graft_hand`, preparing it (and the mirrored hand meshes) on first use.
 
     Collision meshes are their convex hulls and large visual meshes simplified copies (both
     cached beside the URDF); ``visuals=False`` gives the copy without visual meshes (for a
-    kinematic twin, which is never drawn). The file name
-    holds a hash of the source, of where its meshes are and of the preparation version, so an
-    upgraded ``icub-models`` or preparation gets a new file; writing goes through a temporary
-    file and a rename, so concurrent runs never see a partial file.
+    kinematic twin, which is never drawn). The file name holds a hash of the sources, of where
+    their meshes are and of the preparation version, so an upgraded ``icub-models`` or
+    preparation gets a new file; the meshes are written before the URDF, each whole, so
+    concurrent runs never see a partial file.
     """
     source, package_root = icub_source(model)
+    hand_source, _ = icub_source(HAND_MODEL)
     text = source.read_bytes()
+    hand_text = hand_source.read_bytes()
     key = hashlib.sha256(
-        text + str(package_root).encode() + f"v{PREPARATION_VERSION}".encode()
+        text + hand_text + str(package_root).encode() + f"v{PREPARATION_VERSION}".encode()
     ).hexdigest()[:16]
     folder = cache_dir() / "icub"
     target = folder / f"{model}-{key}{'' if visuals else '-collision'}.urdf"
     if target.is_file():
         return target
-    root = ET.fromstring(prepare_urdf(text.decode(), package_root))
+    hand, mirrored = mirror_hand(
+        ET.fromstring(hand_text.decode()), package_root, folder / f"hand-{key}"
+    )
+    for path, data in mirrored.items():
+        if not path.is_file():
+            files.write_bytes(path, data)
+    root = graft_hand(ET.fromstring(prepare_urdf(text.decode(), package_root)), hand)
     hull_collisions(root, folder / f"hulls-{key}")
     if visuals:
         simplified_visuals(root, folder / f"visuals-{key}")
@@ -217,8 +250,147 @@ def prepare_urdf(text: str, package_root: Path) -> str:
                 iyz="0",
             )
     for axis in root.iter("axis"):
-        components = [float(value) for value in axis.get("xyz", "1 0 0").split()]
-        norm = math.sqrt(sum(value * value for value in components))
-        if norm > 0:  # fixed joints may carry a zero axis, which means nothing
-            axis.set("xyz", " ".join(f"{value / norm:.17g}" for value in components))
+        _set_axis(axis, [float(value) for value in axis.get("xyz", "1 0 0").split()])
     return ET.tostring(root, encoding="unicode")
+
+
+def _set_axis(axis: ET.Element, components: list[float]) -> None:
+    """Set ``axis``'s xyz to ``components`` made a unit vector."""
+    norm = math.sqrt(sum(value * value for value in components))
+    if norm > 0:  # fixed joints may carry a zero axis, which means nothing
+        axis.set("xyz", " ".join(f"{value / norm:.17g}" for value in components))
+
+
+# The fingered hand: mirrored from left to right, then grafted.
+
+
+def mirrored_stl(data: bytes) -> bytes:
+    """A binary STL mesh mirrored in its y = 0 plane (triangles turned to keep them outward).
+
+    >>> import struct
+    >>> one = bytes(80) + struct.pack("<I", 1) + struct.pack("<12fH", 0, 0, 1, 0, 1, 0,
+    ...                                                      1, 2, 0, 0, 3, 0, 0)
+    >>> struct.unpack("<12f", mirrored_stl(one)[84:132])[3:]
+    (0.0, -3.0, 0.0, 1.0, -2.0, 0.0, 0.0, -1.0, 0.0)
+    """
+    count = int(np.frombuffer(data, "<u4", 1, 80)[0])
+    triangles = np.frombuffer(data, _STL_RECORD, count, 84).copy()
+    triangles["normal"][:, 1] *= -1
+    triangles["vertices"][:, :, 1] *= -1
+    triangles["vertices"] = triangles["vertices"][:, ::-1]  # a mirror turns the winding over
+    return data[:84] + triangles.tobytes()
+
+
+def _mirror_origin(element: ET.Element | None) -> None:
+    """An ``<origin>`` mirrored in y: the position's y and the roll and yaw change sign."""
+    if element is None:
+        return
+    x, y, z = (float(v) for v in element.get("xyz", "0 0 0").split())
+    roll, pitch, yaw = (float(v) for v in element.get("rpy", "0 0 0").split())
+    element.set("xyz", f"{x!r} {-y!r} {z!r}")
+    element.set("rpy", f"{-roll!r} {pitch!r} {-yaw!r}")
+
+
+def mirror_hand(
+    hand: ET.Element, package_root: Path, mesh_dir: Path
+) -> tuple[ET.Element, dict[Path, bytes]]:
+    """The left hand ``hand`` (a URDF root) mirrored into a right hand, and the mirrored meshes
+    to write (path -> bytes).
+
+    Every frame is reflected in its y = 0 plane: origins as in :func:`_mirror_origin`, a joint
+    axis ``a`` becomes ``(-ax, ay, -az)`` (a rotation axis is a pseudo-vector), so each joint's
+    positive direction is the mirror image of the left hand's and its limits stay. Names
+    ``l_hand_*`` become ``r_hand_*``.
+    """
+    meshes: dict[Path, bytes] = {}
+    for gazebo in hand.findall("gazebo"):
+        hand.remove(gazebo)
+    for element in hand.iter():
+        for attribute in ("name", "link"):
+            value = element.get(attribute, "")
+            if value.startswith("l_hand_"):
+                element.set(attribute, "r_" + value.removeprefix("l_"))
+    for link in hand.findall("link"):
+        for part in (*link.findall("visual"), *link.findall("collision"), link.find("inertial")):
+            if part is not None:
+                _mirror_origin(part.find("origin"))
+        inertia = link.find("inertial/inertia")
+        if inertia is not None:
+            for product in ("ixy", "iyz"):
+                inertia.set(product, repr(-float(inertia.get(product, "0"))))
+        for mesh in link.iter("mesh"):
+            source = package_root / mesh.get("filename", "").removeprefix("package://iCub/")
+            target = mesh_dir / f"mirrored_{source.name}"
+            if target not in meshes:
+                meshes[target] = mirrored_stl(source.read_bytes())
+            mesh.set("filename", str(target))
+        colour = HAND_COLOURS["palm" if link.get("name", "").endswith("palm_link") else "finger"]
+        for material in link.iter("material"):
+            material.set("name", f"{link.get('name')}_colour")
+            for child in list(material):
+                material.remove(child)
+            ET.SubElement(material, "color", rgba=colour)
+    for joint in hand.findall("joint"):
+        _mirror_origin(joint.find("origin"))
+        axis = joint.find("axis")
+        if axis is not None:
+            ax, ay, az = (float(v) for v in axis.get("xyz", "1 0 0").split())
+            _set_axis(axis, [-ax, ay, -az])
+    return hand, meshes
+
+
+def graft_hand(body: ET.Element, hand: ET.Element) -> ET.Element:
+    """``body`` (a prepared full-body URDF) with ``hand``'s links and joints fixed to
+    :data:`HAND_PARENT` at :data:`PALM_TO_DH` from iCub's palm frame, the parent's rigid
+    mesh (palm and fingers in one piece) dropped; its inertial stays (the wrist's)."""
+    parent = next(link for link in body.findall("link") if link.get("name") == HAND_PARENT)
+    for part in (*parent.findall("visual"), *parent.findall("collision")):
+        parent.remove(part)
+    palm = hand.find("link")
+    assert palm is not None
+    position, rotation = _compose(DH_IN_PARENT, PALM_TO_DH)
+    joint = ET.SubElement(body, "joint", name=f"{HAND_PARENT}_palm_fixed_joint", type="fixed")
+    ET.SubElement(
+        joint,
+        "origin",
+        xyz=" ".join(repr(float(v)) for v in position),
+        rpy=" ".join(repr(float(v)) for v in _rpy(rotation)),
+    )
+    ET.SubElement(joint, "parent", link=HAND_PARENT)
+    ET.SubElement(joint, "child", link=palm.get("name", ""))
+    for element in hand:
+        body.append(element)
+    return body
+
+
+def _rotation(rpy: tuple[float, float, float]) -> np.ndarray:
+    """URDF's roll-pitch-yaw (fixed axes x, y, z) as a rotation matrix."""
+    (cr, cp, cy), (sr, sp, sy) = np.cos(rpy), np.sin(rpy)
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+
+
+def _rpy(rotation: np.ndarray) -> tuple[float, float, float]:
+    """The roll-pitch-yaw of a rotation matrix (the inverse of :func:`_rotation`).
+
+    >>> [round(v, 6) for v in _rpy(_rotation((0.3, -0.2, 1.1)))]
+    [0.3, -0.2, 1.1]
+    """
+    pitch = math.asin(-max(-1.0, min(1.0, rotation[2, 0])))
+    roll = math.atan2(rotation[2, 1], rotation[2, 2])
+    yaw = math.atan2(rotation[1, 0], rotation[0, 0])
+    return roll, pitch, yaw
+
+
+Frame = tuple[tuple[float, float, float], tuple[float, float, float]]
+
+
+def _compose(first: Frame, second: Frame) -> tuple[np.ndarray, np.ndarray]:
+    """Frame ``second`` (given in frame ``first``) in the frame ``first`` is given in."""
+    rotation = _rotation(first[1])
+    return np.array(first[0]) + rotation @ np.array(second[0]), rotation @ _rotation(second[1])
