@@ -16,8 +16,9 @@ z is up. A scene file gives any subset of the fields below; the rest keep their 
 
 Every number is finite and physical: the table 0.2 to 1.2 m high, its near edge 0 to 1 m away,
 0.1 to 2 m long and wide, its top at most 0.2 m thick; the object 0.01 to 0.12 m across,
-at most 2 kg, friction 0 to 5, colour channels 0 to 1, and where it may be placed on the table
-top. A key given twice is an error, and every problem is reported at once.
+at most 200 kg (heavy enough for no hand to lift), friction 0 to 5, colour channels 0 to 1,
+and where it may be placed on the table top. A key given twice is an error, and every problem
+is reported at once.
 
 ``object: null`` leaves the table empty. Nothing here imports PyBullet.
 """
@@ -85,7 +86,7 @@ class SceneObject(_Frozen):
 
     shape: Literal["cube", "sphere", "cylinder"] = "cube"
     size: float = Field(0.05, gt=0.01, le=0.12, description="edge or diameter (m)")
-    mass: float = Field(0.1, gt=0.0, le=2.0, description="kg")
+    mass: float = Field(0.1, gt=0.0, le=200.0, description="kg")
     colour: tuple[Unit, Unit, Unit, Unit] = Field(
         (0.85, 0.1, 0.1, 1.0), description="red, green, blue, alpha"
     )
