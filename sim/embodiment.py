@@ -70,6 +70,8 @@ class Embodiment(ABC):
     camera_mount: ClassVar[tuple[tuple[float, float, float], tuple[float, float, float, float]]]
     """The camera in that link's frame: position and quaternion of a frame whose z is the
     optical axis, x the image's right and y its down."""
+    hand_kind: str = "gripper"
+    """How the hand holds (named in every episode): by contact, or iCub's ``magnet``."""
 
     def __init__(self, world: World) -> None:
         self.world = world
@@ -170,6 +172,38 @@ class Embodiment(ABC):
     def trunk_joints(self) -> tuple[str, ...]:
         """Joints that straighten the trunk when the neck alone cannot turn the face enough."""
         return ()
+
+    def hand_contacts(self) -> str:
+        """What of the hand touches the object now, in words (for outcome reasons)."""
+        count = (
+            sum(
+                len(self.client.getContactPoints(self.body, self.world.object, link, -1))
+                for link in self.hand_links()
+            )
+            if self.world.object is not None
+            else 0
+        )
+        return f"{count} contact points of the hand on the object"
+
+    def hand_load(self) -> float:
+        """N: the upward force the hand's contacts exert on the object now (normal and friction
+        forces summed); held still, the object's weight. Divide by g for its mass."""
+        if self.world.object is None:
+            return 0.0
+        total = 0.0
+        for link in self.hand_links():
+            for point in self.client.getContactPoints(self.body, self.world.object, link, -1):
+                # contactNormalOnB points from the object to the hand: the hand pushes the
+                # object along minus it; friction acts along its two directions.
+                force = -np.array(point[7]) * point[9]
+                force -= np.array(point[11]) * point[10] + np.array(point[13]) * point[12]
+                total += float(force[2])
+        return total
+
+    def grasp_point(self) -> np.ndarray:
+        """Where the object's centre goes in the tool frame (x, y) when the hand closes on it
+        (between thumb and fingers); the tool frame's origin unless the hand says otherwise."""
+        return np.zeros(2)
 
     def hand_note(self) -> str:
         """What the hand programs' outcome should add about how the hand works (may be empty)."""

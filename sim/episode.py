@@ -74,6 +74,8 @@ class Episode:
     """A plan run on a robot: its actions in order, and the trajectory if it was recorded."""
 
     robot: str
+    hand: str
+    """How the robot held: iCub's ``fingers`` or ``magnet`` (a constraint), or ``gripper``."""
     seed: int | None
     object_start: tuple[float, float] | None
     actions: tuple[ActionRecord, ...]
@@ -96,6 +98,7 @@ class Episode:
         start = None if self.object_start is None else [round(v, 6) for v in self.object_start]
         return {
             "robot": self.robot,
+            "hand": self.hand,
             "seed": self.seed,
             "object_start": start,
             "achieved": self.achieved,

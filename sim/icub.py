@@ -4,9 +4,11 @@ Loaded with its fixed links merged (32 joints: legs, torso, neck, two 7-joint ar
 base at the pelvis, legs bent as if seated on a stool and kept out of collisions. The right arm
 acts; inverse kinematics moves it with the torso (torso joints weighed to move little).
 
-The model has no finger joints: closing the hand sets its state and, when the hand touches the
-object, fixes the object to the palm by a constraint (iCub's grasp would close the fingers
-around it); opening the hand removes that constraint. The face is the LED markers of
+The right hand is the fingered ``left_hand_mk3`` of ``icub-models``, mirrored and grafted
+(:mod:`sim.assets`, :mod:`sim.hand`): it opens, pre-shapes and closes in joint space and holds
+the object by contact and friction alone. With ``hand="magnet"`` (an explicit option, never the
+default) closing the hand also fixes a touched object to the palm by a constraint, as the
+earlier rigid-hand simulation did; every episode run so says so. The face is the LED markers of
 :mod:`sim.face` on the head.
 """
 
@@ -16,30 +18,46 @@ from collections.abc import Callable
 
 import numpy as np
 
-from sim.assets import prepared_icub_urdf
+from sim.assets import DH_IN_PARENT, prepared_icub_urdf
 from sim.embodiment import Embodiment
+from sim.errors import SimError
 from sim.face import Face
+from sim.hand import FINGER_TORQUE, HANDS, POSES, Hand, joint_name
 from sim.kinematics import Kinematics, Pose
 from sim.motion import Instant, Motion
 from sim.physics import native_output_silenced
+from sim.scene import Scene
 from sim.world import World
 
 PELVIS_HEIGHT = 0.60
 """m: height of iCub's root link (its pelvis), seated."""
 
-# iCub's own palm frame (r_hand_dh_frame) in the r_hand link frame, from the URDF.
-PALM_OFFSET = (-0.05765429784284365, -0.0055568, 0.013693832308330513)
-PALM_RPY = (-1.5707963267948963, -0.2617993198271562, 3.141592653589793)
-
 GRIP_FORCE = 40.0
-"""N: the most the grasp constraint pulls to hold the object to the palm."""
+"""N: the most the magnet grasp's constraint pulls to hold the object to the palm."""
 
+PALM_SURFACE = -0.01
+"""m: the palm's surface along the palm frame's z (its outward normal), in world z when the palm
+faces down."""
+
+UP = np.array([0.0, 0.0, 1.0])
+
+GRASP_POINT = (0.025, -0.005)
+"""m: where the object's centre goes in iCub's palm frame when the hand closes on it: under the
+palm, between the thumb's base and the bent fingers, toward the thumb."""
+
+OPPOSITION = np.pi / 4
+"""rad: the hand's yaw from a cube's face for a grasp. The thumb presses across the palm and
+the fingers bend toward the wrist, so thumb and fingers oppose along the palm's diagonal: the
+hand turned by this from a face squeezes the cube across two opposite faces."""
+
+# The left arm hangs at the side, 5 cm clear of the table: resting on its edge, its hand
+# chattered in stick-slip contact, and a STOP after the right arm's work found it moving.
 _HOME = {
     "r_hip_pitch": 1.45, "l_hip_pitch": 1.45, "r_knee": -1.45, "l_knee": -1.45,
     "torso_pitch": -0.1,
     "r_shoulder_pitch": -0.4, "r_shoulder_roll": 1.0, "r_shoulder_yaw": 0.3, "r_elbow": 1.5,
     "r_wrist_prosup": 0.3, "r_wrist_pitch": 0.2, "r_wrist_yaw": -0.2,
-    "l_shoulder_pitch": 0.1, "l_shoulder_roll": 0.35, "l_shoulder_yaw": 0.0, "l_elbow": 0.5,
+    "l_shoulder_pitch": 0.15, "l_shoulder_roll": 0.3, "l_shoulder_yaw": 0.0, "l_elbow": 0.3,
 }  # fmt: skip
 
 _ARM = (
@@ -50,6 +68,8 @@ _ARM = (
 
 
 def _torque(name: str) -> float:
+    if name.startswith("r_hand_"):
+        return FINGER_TORQUE
     if "hip" in name or "knee" in name or "ankle" in name or name.startswith("torso"):
         return 80.0
     if "shoulder" in name or "elbow" in name:
@@ -70,11 +90,15 @@ class ICub(Embodiment):
     force_sensor_joint = "r_elbow"
     camera_mount = ((0.0, 0.1277, 0.1117), (-0.21428, -0.55376, 0.79574, -0.11929))
 
-    def __init__(self, world: World, self_collision: bool = False) -> None:
+    def __init__(self, world: World, self_collision: bool = False, hand: str = "fingers") -> None:
+        if hand not in HANDS:
+            raise SimError(f"iCub has no hand {hand!r}; choose from {', '.join(HANDS)}")
         self.self_collision = self_collision
+        self.hand_kind = hand
+        self.magnet = hand == "magnet"
         self.grip: int | None = None
-        self.closed = False
         super().__init__(world)
+        self.hand = Hand(self)
         for joint, name in zip(self.movable, self.names, strict=True):
             if "hip" in name or "knee" in name or "ankle" in name:
                 self.client.setCollisionFilterGroupMask(self.body, int(joint), 0, 0)
@@ -109,12 +133,14 @@ class ICub(Embodiment):
         damping[self.index["torso_pitch"]] = 0.02
         damping[self.index["torso_roll"]] = 0.5
         damping[self.index["torso_yaw"]] = 0.5
+        damping[[i for i, name in enumerate(self.names) if name.startswith("r_hand_")]] = 10.0
+        position, rpy = DH_IN_PARENT
         twin = Kinematics(
             str(prepared_icub_urdf(visuals=False)),
             self._base(),
             self.client.URDF_MERGE_FIXED_LINKS,
             int(self.movable[self.index["r_wrist_yaw"]]),
-            (np.array(PALM_OFFSET), np.array(self.client.getQuaternionFromEuler(PALM_RPY))),
+            (np.array(position), np.array(self.client.getQuaternionFromEuler(rpy))),
             damping,
         )
         return twin
@@ -136,7 +162,8 @@ class ICub(Embodiment):
         return np.array([_torque(name) for name in self.names])
 
     def home_posture(self) -> dict[str, float]:
-        return dict(_HOME)
+        # The hand starts open.
+        return _HOME | {joint_name(short): value for short, value in POSES["open"].items()}
 
     def arm_joints(self) -> tuple[str, ...]:
         return _ARM
@@ -148,7 +175,12 @@ class ICub(Embodiment):
         return ("torso_pitch",)
 
     def hand_links(self) -> tuple[int, ...]:
-        return (int(self.movable[self.index["r_wrist_yaw"]]),)
+        palm = (int(self.movable[self.index["r_wrist_yaw"]]),)
+        return palm + tuple(
+            int(joint)
+            for joint, name in zip(self.movable, self.names, strict=True)
+            if name.startswith("r_hand_")
+        )
 
     def palm_down(self, yaw: float, tilt: float = 0.0) -> np.ndarray:
         """The palm turned down, fingers along ``yaw`` and tipped down by ``tilt`` (rad)."""
@@ -160,14 +192,21 @@ class ICub(Embodiment):
     def hand_orientations(self, use: str, direction: float) -> list[np.ndarray]:
         # The right arm reaches near the body with the fingers pointing left of the work
         # direction, and far with the fingers along it. Pulling, the forearm must pass over
-        # the object: the fingers tip down to raise the wrist.
+        # the object: the fingers tip down to raise the wrist. Grasping a cube, the fingers
+        # close across two opposite faces, as it now lies.
         if use == "pull":
             turns, tilts = (0, 1, 2, 3, 4), (0.0, 0.35, 0.7)
         else:
             turns, tilts = (4, 3, 2, 1, 0, 5), (0.0,)
-        return [
-            self.palm_down(direction + turn * np.pi / 8, tilt) for tilt in tilts for turn in turns
-        ]
+        yaws = [direction + turn * np.pi / 8 for turn in turns]
+        spec = self.world.scene.object
+        if use == "grasp" and spec is not None and spec.shape == "cube":
+            assert self.world.object is not None
+            orientation = self.client.getBasePositionAndOrientation(self.world.object)[1]
+            spin = self.client.getEulerFromQuaternion(orientation)[2]
+            faces = [spin + OPPOSITION + k * np.pi / 2 for k in range(4)]
+            yaws = sorted(faces, key=lambda yaw: abs(_wrap(yaw - yaws[0])))
+        return [self.palm_down(yaw, tilt) for tilt in tilts for yaw in yaws]
 
     def away_pose(self) -> Pose:
         return np.array([0.34, -0.20, PELVIS_HEIGHT + 0.08]), self.palm_down(-0.4)
@@ -176,22 +215,25 @@ class ICub(Embodiment):
         return np.array([0.20, -0.17, PELVIS_HEIGHT + 0.12]), self.palm_down(0.9)
 
     def open_hand(self) -> list[Motion]:
-        return [Instant("open the hand", self._open)]
+        motions = self.hand.sequence("open", "open the hand")
+        return [Instant("let go", self._let_go), *motions] if self.magnet else motions
 
     def close_hand(self) -> list[Motion]:
-        return [Instant("close the hand", self._close)]
+        motions = self.hand.sequence("close", "close the hand")
+        if not self.magnet:
+            return motions
+        return [*motions, Instant("fix the object to the palm", self._fix)]
+
+    def restart(self, scene: Scene, object_start: tuple[float, float] | None) -> None:
+        super().restart(scene, object_start)
+        self.hand.prepare_object()
 
     def _let_go(self) -> None:
-        self._open()
-
-    def _open(self) -> None:
         if self.grip is not None:
             self.client.removeConstraint(self.grip)
             self.grip = None
-        self.closed = False
 
-    def _close(self) -> None:
-        self.closed = True
+    def _fix(self) -> None:
         if self.grip is not None or not self.touching():
             return
         assert self.world.object is not None
@@ -214,14 +256,42 @@ class ICub(Embodiment):
         self.client.changeConstraint(self.grip, maxForce=GRIP_FORCE)
 
     def grasp_descent(self, half: float) -> tuple[float, Callable[[], bool] | None]:
-        # The palm comes down on the object's top and stops at the touch.
-        return 0.01, self.touching
+        # The open hand comes down over the object, thumb and fingers beside it, until the palm
+        # touches its top: its lowest point (the thumb) goes that far below the top.
+        reach = self.extent(self.palm_down(0.0), -UP) - PALM_SURFACE
+        return reach + 0.01, self.palm_touching
+
+    def grasp_point(self) -> np.ndarray:
+        return np.array(GRASP_POINT)
+
+    def palm_touching(self) -> bool:
+        """Whether the palm touches the object."""
+        if self.world.object is None:
+            return False
+        return any(
+            self.client.getContactPoints(self.body, self.world.object, link, -1)
+            for link in self.hand.palm_links()
+        )
 
     def holding(self) -> bool:
-        return self.grip is not None
+        if self.magnet:
+            return self.grip is not None
+        return self.hand.grip().holds
 
     def hand_closed(self) -> bool:
-        return self.closed
+        return self.hand.at("close") or self.hand.grip().holds
+
+    def hand_contacts(self) -> str:
+        if self.magnet:
+            return super().hand_contacts()
+        return self.hand.grip().describe()
 
     def hand_note(self) -> str:
-        return "iCub's model has no finger joints: the hand state was set"
+        if self.magnet:
+            return "magnet hand: a touched object is fixed to the palm by a constraint"
+        return ""
+
+
+def _wrap(angle: float) -> float:
+    """``angle`` in (-pi, pi]."""
+    return float((angle + np.pi) % (2 * np.pi) - np.pi)

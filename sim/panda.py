@@ -13,6 +13,7 @@ from collections.abc import Callable
 import numpy as np
 
 from sim.embodiment import Embodiment
+from sim.errors import SimError
 from sim.face import Face
 from sim.kinematics import Kinematics, Pose
 from sim.motion import JointMove, Motion
@@ -55,7 +56,9 @@ class Panda(Embodiment):
     camera_joint = "panda_joint7"
     camera_mount = ((0.03536, -0.03536, 0.137), (0.0, 0.0, -0.38268, 0.92388))
 
-    def __init__(self, world: World, self_collision: bool = False) -> None:
+    def __init__(self, world: World, self_collision: bool = False, hand: str = "gripper") -> None:
+        if hand != "gripper":
+            raise SimError(f"the Panda holds with its gripper; it has no hand {hand!r}")
         self.self_collision = self_collision
         super().__init__(world)
         self.fingers = np.array([self.index[name] for name in FINGERS])

@@ -14,6 +14,12 @@ from sim.errors import DisplayError, MissingPackageError
 TIMESTEP = 1.0 / 240.0
 """Seconds of simulated time per physics step (PyBullet's default rate, 240 Hz)."""
 
+SOLVER_ITERATIONS = 50
+"""Iterations of PyBullet's constraint solver per step."""
+
+SUBSTEPS = 1
+"""Physics substeps per step."""
+
 
 def import_pybullet() -> ModuleType:
     """The ``pybullet`` module, or a ``MissingPackageError`` that says how to install it."""
@@ -67,6 +73,9 @@ def connect(gui: bool = False) -> Any:
         client = BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
     client.setGravity(0, 0, -9.81)
     client.setPhysicsEngineParameter(
-        fixedTimeStep=TIMESTEP, deterministicOverlappingPairs=1, numSolverIterations=50
+        fixedTimeStep=TIMESTEP,
+        numSubSteps=SUBSTEPS,
+        deterministicOverlappingPairs=1,
+        numSolverIterations=SOLVER_ITERATIONS,
     )
     return client

@@ -43,6 +43,7 @@ class Simulator:
         scene: Scene | None = None,
         gui: bool = False,
         self_collision: bool = False,
+        hand: str | None = None,
     ) -> None:
         factory = ROBOTS.load(robot)  # an unknown name fails here, before PyBullet starts
         from sim.world import World
@@ -52,7 +53,8 @@ class Simulator:
         self.gui = gui
         self.world: World = World(self.scene.model_copy(update={"object": None}), None, gui=gui)
         try:
-            self.body: Embodiment = factory(self.world, self_collision=self_collision)
+            options = {"hand": hand} if hand is not None else {}
+            self.body: Embodiment = factory(self.world, self_collision=self_collision, **options)
         except BaseException:
             self.world.close()
             raise
@@ -112,6 +114,7 @@ class Simulator:
         records = queue.run(stop_on_failure=stop_on_failure, on_action=on_action)
         return Episode(
             robot=self.robot,
+            hand=self.body.hand_kind,
             seed=seed,
             object_start=start,
             actions=tuple(records),
@@ -147,6 +150,7 @@ def simulate(
     force: bool = False,
     trajectory: bool = False,
     self_collision: bool = False,
+    hand: str | None = None,
     on_action: Callable[[ActionRecord], None] | None = None,
 ) -> Episode:
     """Run ``plan`` on ``robot`` at the table of ``scene`` and return the episode.
@@ -156,6 +160,9 @@ def simulate(
     if it holds anything unless ``force``) and ``video`` (``.mp4`` or ``.gif``) save what
     ``camera`` sees (the name of a view of :data:`sim.recording.VIEWS`, or an (eye, target)
     pose) at ``size`` (width, height); ``trajectory`` records joints, hand and object.
+    ``hand`` is how the robot holds, when it has a choice: iCub's ``"fingers"`` (contact and
+    friction, its default) or ``"magnet"`` (a touched object fixed to the palm by a
+    constraint; every episode that uses it says so).
 
     >>> episode = simulate(["smile", "stop"], seed=1)
     >>> [(action.name, action.achieved) for action in episode.actions]
@@ -166,7 +173,7 @@ def simulate(
 
     recording = frames is not None or video is not None
     recorder = FrameRecorder(camera, frames, video, size=size, force=force) if recording else None
-    with Simulator(robot, scene, gui=gui, self_collision=self_collision) as simulator:
+    with Simulator(robot, scene, gui=gui, self_collision=self_collision, hand=hand) as simulator:
         if recorder is None:
             return simulator.run(
                 plan, seed, stop_on_failure=stop_on_failure, trajectory=trajectory,

@@ -193,6 +193,7 @@ def run_word(
     force: bool = False,
     gui: bool = False,
     self_collision: bool = False,
+    hand: str = "fingers",
     on_action: Callable[[ActionRecord], None] | None = None,
 ) -> RunResult:
     """Run ``word`` (its expansion, or what the network of ``checkpoint`` generates) on
@@ -200,7 +201,8 @@ def run_word(
 
     ``frames`` (a directory), ``video`` (.mp4 or .gif) and ``trajectory`` (CSV) are written
     whole; one that exists is refused unless ``force`` (an empty frames directory counts as
-    new). ``on_action`` gets each action's record as soon as it is over.
+    new). ``on_action`` gets each action's record as soon as it is over. ``hand`` is how
+    iCub holds (``"fingers"``, or ``"magnet"``: a constraint, named in the episode).
     """
     import sim
 
@@ -222,6 +224,7 @@ def run_word(
         force=force,
         trajectory=trajectory is not None,
         self_collision=self_collision,
+        hand=hand,
         on_action=on_action,
     )
     wall = time.perf_counter() - started

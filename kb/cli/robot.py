@@ -95,6 +95,13 @@ scene_option = click.option(
 )
 @click.option("--stop-on-failure", is_flag=True, help="Stop at the first outcome not achieved.")
 @click.option("--self-collision", is_flag=True, help="Let the robot's links collide.")
+@click.option(
+    "--hand",
+    type=click.Choice(["fingers", "magnet"]),
+    default="fingers",
+    show_default=True,
+    help="How iCub holds: its fingers (contact and friction) or a magnet (a constraint).",
+)
 @quiet_option
 def run(
     word: str,
@@ -114,6 +121,7 @@ def run(
     network_seed: int | None,
     stop_on_failure: bool,
     self_collision: bool,
+    hand: str,
     quiet: bool,
 ) -> None:
     """Run WORD's primitives on the simulated robot and check every physical outcome.
@@ -142,6 +150,8 @@ def run(
         where = sim.run.object_start(scene, seed)
         at = f", object at ({where[0]:.3f}, {where[1]:.3f})" if where else ""
         click.echo(f"{word} on {robot} (seed {seed}{at}): {' '.join(plan.primitives)}")
+        if hand == "magnet":
+            click.echo("  magnet hand: a touched object is fixed to the palm by a constraint")
     width = max((len(primitive) for primitive in plan.primitives), default=0)
     lines = iter(plan.primitives)
 
@@ -169,6 +179,7 @@ def run(
         force=force,
         gui=gui,
         self_collision=self_collision,
+        hand=hand,
         on_action=show,
     )
     if text:

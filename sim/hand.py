@@ -1,0 +1,224 @@
+"""iCub's fingered right hand: hand sequences in joint space, and what its contacts measure.
+
+The hand is ``left_hand_mk3`` of ``icub-models`` mirrored onto the right arm
+(:func:`sim.assets.graft_hand`): 11 joints (thumb opposition, rotation and two flexions, index
+adduction, two flexions each of index, middle and little finger). As in iCub's
+actionPrimitives, the hand moves through named poses in joint space (``open``, the grasp
+pre-shape, ``close``), each joint at a bounded speed and torque; a pose is done when every
+joint is at its target, or still because the object blocks it. Nothing here sets a flag: what
+the hand did is read back from its measured joints and contacts.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from sim.motion import SETTLED_SPEED, JointMove, Motion, MotionResult
+
+if TYPE_CHECKING:
+    from sim.embodiment import Embodiment
+
+HANDS = ("fingers", "magnet")
+"""How iCub's hand holds an object: by its fingers (contact and friction, the default), or by a
+constraint fixing a touched object to the palm (the magnet: an explicit option, never the
+default, named in every episode that uses it)."""
+
+FINGER_SPEED = 3.0
+"""rad/s: the peak speed of the finger joints in a hand sequence."""
+
+FINGER_TORQUE = 0.6
+"""N·m: the most a finger or thumb joint's motor exerts (iCub's fingers are tendon-driven and
+weak: a few newtons at the fingertip)."""
+
+FINGER_FRICTION = 1.0
+"""Lateral friction of the fingers and palm (iCub's fingertips are silicone skin); PyBullet
+multiplies it by the object's own, so a frictionless object slips whatever the grip."""
+
+ARMATURE = 1e-4
+"""kg·m²: the inertia each finger link is given about its joint, standing for the reflected
+inertia of its motor and gearbox (the links alone, a few grams, have ~1e-6 kg·m², too little
+for a stable contact at a 240 Hz step)."""
+
+FINGER_DAMPING = 0.01
+"""N·m·s/rad: the finger joints' viscous damping. The model's 1.0 damps faster than a physics
+step can follow and PyBullet's explicit damping diverges; none at all lets the position motors
+chatter at ~0.4 rad/s about their targets; this takes ~40 % of a joint's speed off per step."""
+
+AT_POSE = 0.08
+"""rad: a finger joint this close to its pose's target counts as there."""
+
+GRAVITY = 9.81
+
+THUMB = "thumb"
+FINGERS = ("index", "medium", "pinky")
+
+POSES: dict[str, dict[str, float]] = {
+    # Fingers straight, thumb opposed under the palm but clear of it: the hand open. No
+    # joint at a limit of its range, where its motor would push against the limit.
+    "open": {
+        "metacarpus": 0.85, "thumb_rotation": -1.1, "thumb_proximal": 0.1,
+        "thumb_distal": 0.1, "index_adduction": 0.05,
+        "index_proximal": 0.05, "index_distal": 0.05, "medium_proximal": 0.05,
+        "medium_distal": 0.05, "pinky_proximal": 0.05, "pinky_distal": 0.05,
+    },
+    # Everything flexed: around an object, the fingers and thumb stop on it and squeeze.
+    "close": {
+        "metacarpus": 0.85, "thumb_rotation": -1.1, "thumb_proximal": 1.3,
+        "thumb_distal": 0.8, "index_adduction": 0.05,
+        "index_proximal": 1.6, "index_distal": 1.6, "medium_proximal": 1.6,
+        "medium_distal": 1.6, "pinky_proximal": 1.6, "pinky_distal": 1.6,
+    },
+}  # fmt: skip
+"""The hand sequences' poses (rad), by joint without the ``r_hand_`` prefix and ``_joint``."""
+
+
+def joint_name(short: str) -> str:
+    """The URDF name of hand joint ``short``.
+
+    >>> joint_name("index_proximal")
+    'r_hand_index_proximal_joint'
+    """
+    return f"r_hand_{short}_joint"
+
+
+@dataclass(frozen=True)
+class Grip:
+    """The hand's contacts with the object now: which digits touch it, how hard, and whether
+    thumb and a finger press on opposing sides."""
+
+    thumb: bool
+    fingers: tuple[str, ...]
+    opposed: bool
+    normal_force: float
+    """N: the sum of the contact normal forces of the hand on the object."""
+    load: float
+    """N: the upward force the hand exerts on the object (normal and friction forces summed):
+    its weight, when it hangs still in the hand."""
+
+    @property
+    def holds(self) -> bool:
+        """Thumb and at least one finger on opposing sides of the object."""
+        return self.thumb and bool(self.fingers) and self.opposed
+
+    def describe(self) -> str:
+        """What touches, in words."""
+        digits = ([THUMB] if self.thumb else []) + list(self.fingers)
+        if not digits:
+            return "no finger touches the object"
+        sides = "on opposing sides" if self.opposed else "not on opposing sides"
+        return f"{', '.join(digits)} touch it {sides} ({self.normal_force:.1f} N)"
+
+
+class Hand:
+    """The fingered hand of ``body``: its joints (indices into the body's movable joints) and
+    links, by digit."""
+
+    def __init__(self, body: Embodiment) -> None:
+        self.body = body
+        self.client: Any = body.client
+        self.joints = np.array([body.index[joint_name(short)] for short in POSES["open"]])
+        self.links: dict[str, list[int]] = {digit: [] for digit in (THUMB, *FINGERS)}
+        for name, joint in zip(body.names, body.movable, strict=True):
+            for digit in self.links:
+                if name.startswith(f"r_hand_{digit}") or (
+                    digit == THUMB and name == joint_name("metacarpus")
+                ):
+                    self.links[digit].append(int(joint))
+        for link in self.all_links():
+            self.client.changeDynamics(
+                body.body,
+                link,
+                localInertiaDiagonal=(ARMATURE,) * 3,
+                maxJointVelocity=2 * FINGER_SPEED,
+            )
+            # A call of its own: given with the inertia, it does not take effect (PyBullet 3.2).
+            self.client.changeDynamics(body.body, link, jointDamping=FINGER_DAMPING)
+        # Friction anchors: each contact's friction also corrects the drift of its contact point,
+        # so a squeezed object sticks. Without them the fingers pressing on the object slip and
+        # catch again every few steps and chatter at up to 6 rad/s (with: below 0.001 rad/s).
+        for link in (*self.all_links(), *self.palm_links()):
+            self.client.changeDynamics(
+                body.body, link, lateralFriction=FINGER_FRICTION, frictionAnchor=1
+            )
+        self.prepare_object()
+
+    def prepare_object(self) -> None:
+        """Give the world's object (if any) its friction anchor too (call for a new object)."""
+        if self.body.world.object is not None:
+            self.client.changeDynamics(self.body.world.object, -1, frictionAnchor=1)
+
+    def palm_links(self) -> tuple[int, ...]:
+        """The palm (the link the fingers hang from)."""
+        return (int(self.body.movable[self.body.index["r_wrist_yaw"]]),)
+
+    def all_links(self) -> tuple[int, ...]:
+        """Every finger and thumb link."""
+        return tuple(link for links in self.links.values() for link in links)
+
+    def targets(self, pose: str) -> np.ndarray:
+        """The joint targets of ``pose``, in the order of ``joints``."""
+        return np.array(list(POSES[pose].values()))
+
+    def sequence(self, pose: str, description: str) -> list[Motion]:
+        """The motion that takes the fingers to ``pose`` at ``FINGER_SPEED``."""
+        current = self.body.targets[self.joints]
+        path = np.array([current, self.targets(pose)])
+        return [HandMove(description, self.joints, path, FINGER_SPEED, min_duration=0.3)]
+
+    def error(self, pose: str) -> np.ndarray:
+        """Measured minus target position of each hand joint (rad) for ``pose``."""
+        return self.body.joint_positions()[self.joints] - self.targets(pose)
+
+    def at(self, pose: str) -> bool:
+        """Whether every hand joint is within ``AT_POSE`` of ``pose`` (measured)."""
+        return bool(np.abs(self.error(pose)).max() <= AT_POSE)
+
+    def worst_joint(self, pose: str) -> tuple[str, float]:
+        """The hand joint farthest from ``pose`` and how far (rad)."""
+        error = self.error(pose)
+        worst = int(np.abs(error).argmax())
+        return self.body.names[int(self.joints[worst])], float(error[worst])
+
+    def grip(self) -> Grip:
+        """The hand's contacts with the object, measured now."""
+        world = self.body.world
+        if world.object is None:
+            return Grip(False, (), False, 0.0, 0.0)
+        normals: dict[str, list[np.ndarray]] = {digit: [] for digit in self.links}
+        pressing = 0.0
+        for point in self.client.getContactPoints(self.body.body, world.object):
+            pressing += point[9]
+            for digit, links in self.links.items():
+                if point[3] in links and point[9] > 0.0:
+                    # contactNormalOnB: from the object's surface toward the digit.
+                    normals[digit].append(np.array(point[7]))
+        thumb = bool(normals[THUMB])
+        fingers = tuple(digit for digit in FINGERS if normals[digit])
+        opposed = False
+        if thumb and fingers:
+            thumb_side = np.mean(normals[THUMB], axis=0)
+            opposed = any(
+                float(np.dot(thumb_side, np.mean(normals[digit], axis=0))) < -0.3
+                for digit in fingers
+            )
+        return Grip(thumb, fingers, opposed, pressing, self.body.hand_load())
+
+
+class HandMove(JointMove):
+    """A hand sequence's move: like iCub's hand motion, done once every joint is at its target
+    or blocked (still short of it, on the object); whether that is the pose asked for is the
+    program's outcome to check, from the measured joints and contacts."""
+
+    def tick(self, body: Embodiment, elapsed: float) -> MotionResult | None:
+        body.targets[self.joints] = self.reference(elapsed)
+        if elapsed < self.duration:
+            return None
+        speeds = np.abs(body.joint_velocities()[self.joints])
+        return MotionResult(True) if speeds.max() < SETTLED_SPEED else None
+
+    def timed_out(self, body: Embodiment) -> MotionResult:
+        # Fingers squeezing an object may tremble: the move is over all the same.
+        return MotionResult(True)
