@@ -13,7 +13,7 @@ import numpy as np
 
 from sim.embodiment import Embodiment, Step, Unreachable
 from sim.motion import Hold, JointMove, Motion, MotionResult
-from sim.outcome import Outcome, Program, perform
+from sim.outcome import Outcome, Program, perform, settle, table_check
 
 DISPLACEMENT = 0.05
 """m: PUSH must leave the object at least this much further from the robot, PULL nearer."""
@@ -25,8 +25,8 @@ CLEARANCE = 0.025
 """m the hand keeps above the object's top when passing over it."""
 LIFT = 0.05
 """m GRASP lifts the object; it must rise with the hand by 80 % of that."""
-SETTLE_TIME = 1.0
-"""s at most to wait for a released or pushed object to come to rest."""
+WEIGH_TIME = 0.25
+"""s GRASP holds the lifted object still, averaging the force the hand bears."""
 TABLE_MARGIN = 0.008
 """m between the hand's lowest point and the table top when the hand sweeps the table."""
 
@@ -102,15 +102,16 @@ def _displace(body: Embodiment, sign: float, name: str) -> Program:
     failure = yield from perform(moves)
     if failure:
         return Outcome(False, f"{name}: {failure}")
-    if not body.holding():
-        yield Hold("let the object come to rest", SETTLE_TIME, until=world.object_at_rest_on_table)
+    unsettled = None if body.holding() else (yield from settle(world))
     moved = sign * (world.distance_from(body.origin) - before)
-    on_table = world.object_on_table()
-    measured = {"moved": moved}
+    measured = {"moved": moved, "object_speed": world.object_speed()}
     where = "further from" if sign > 0 else "nearer"
     held = " (held)" if body.holding() else ""
-    if not on_table:
-        return Outcome(False, f"the object is no longer on the table{held}", measured)
+    off_table = table_check(world)
+    if off_table:
+        return Outcome(False, f"{name}: {off_table}{held}", measured)
+    if unsettled:
+        return Outcome(False, f"{name}: {unsettled}", measured)
     if moved < DISPLACEMENT:
         return Outcome(
             False,
@@ -193,13 +194,56 @@ def grasp(body: Embodiment) -> Program:
     except Unreachable as error:
         return Outcome(False, f"grasp: {error}")
     failure = yield from perform(lift)
+    weighing = Weighing()
+    if not failure:
+        yield weighing
     rise = world.object_position()[2] - start_object
-    measured = {"rise": rise, "hand_rise": body.tool_pose()[0][2] - start_hand}
+    measured = {
+        "rise": rise,
+        "hand_rise": body.tool_pose()[0][2] - start_hand,
+        "load": weighing.load,
+    }
     if failure:
         return Outcome(False, f"grasp: {failure}", measured)
-    if not body.holding() or rise < 0.8 * LIFT:
-        return Outcome(False, f"the object rose only {rise * 100:.1f} cm with the hand", measured)
-    return Outcome(True, f"the object is held and rose {rise * 100:.1f} cm with the hand", measured)
+    contacts = body.hand_contacts()
+    if not body.holding():
+        return Outcome(
+            False,
+            f"grasp: the hand does not hold the object after lifting: {contacts}"
+            f" (it rose {rise * 100:.1f} cm; holding needs the thumb and a finger on opposing"
+            " sides)",
+            measured,
+        )
+    if rise < 0.8 * LIFT:
+        return Outcome(
+            False,
+            f"grasp: the object rose only {rise * 100:.1f} cm with the hand"
+            f" (needs {0.8 * LIFT * 100:.0f} cm of the hand's {LIFT * 100:.0f}); {contacts}",
+            measured,
+        )
+    return Outcome(
+        True,
+        f"the object is held and rose {rise * 100:.1f} cm with the hand; {contacts};"
+        f" the hand bears {weighing.load:.2f} N",
+        measured,
+    )
+
+
+class Weighing(Hold):
+    """Hold the lifted object still for ``WEIGH_TIME`` and average the hand's load on it (the
+    contacts' forces fluctuate from step to step): ``load`` (N), its weight when held."""
+
+    def __init__(self) -> None:
+        super().__init__("weigh the object in the hand", WEIGH_TIME)
+        self.samples: list[float] = []
+
+    @property
+    def load(self) -> float:
+        return float(np.mean(self.samples)) if self.samples else 0.0
+
+    def tick(self, body: Embodiment, elapsed: float) -> MotionResult | None:
+        self.samples.append(body.hand_load())
+        return super().tick(body, elapsed)
 
 
 def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
@@ -221,7 +265,9 @@ def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
 
     def steps(orientation: np.ndarray) -> list[Step]:
         bottom = body.extent(orientation, -UP)
-        hover = np.array([centre[0], centre[1], top + bottom + CLEARANCE])
+        rotation = np.array(body.client.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        offset = rotation @ np.array([*body.grasp_point(), 0.0])
+        hover = np.array([centre[0] - offset[0], centre[1] - offset[1], top + bottom + CLEARANCE])
         return [
             raise_hand(body, orientation),
             Step("reach above the object", (hover, orientation), approach=True),
@@ -242,8 +288,8 @@ def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
     touched = body.touching()
     yield from perform(body.close_hand())
     if not body.holding():
-        never = "" if touched else " (the hand never touched it)"
-        return f"the hand closed but did not take hold of the object{never}"
+        never = "" if touched else " (the hand never touched it on the way down)"
+        return f"the hand closed but does not hold the object: {body.hand_contacts()}{never}"
     return None
 
 
@@ -275,12 +321,15 @@ def release(body: Embodiment) -> Program:
         failure = yield from perform(away)
         if failure:
             return Outcome(False, f"release: {failure}")
-    yield Hold("let the object come to rest", SETTLE_TIME, until=world.object_at_rest_on_table)
-    speed = world.object_speed()
-    measured = {"object_speed": speed}
+    unsettled = yield from settle(world)
+    measured = {"object_speed": world.object_speed()}
     if body.holding():
-        return Outcome(False, "the object is still attached to the hand", measured)
-    if not world.object_at_rest_on_table():
-        return Outcome(False, "the object is free but not at rest on the table", measured)
+        contacts = body.hand_contacts()
+        return Outcome(False, f"release: the object is still held ({contacts})", measured)
+    off_table = table_check(world)
+    if off_table:
+        return Outcome(False, f"release: {off_table}", measured)
+    if unsettled:
+        return Outcome(False, f"release: {unsettled}", measured)
     note = "" if held else " (nothing was held)"
     return Outcome(True, f"the object is free and at rest on the table{note}", measured)
