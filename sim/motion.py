@@ -150,7 +150,8 @@ class JointMove(Motion):
 
 class Hold(Motion):
     """Keep the current targets for ``duration`` seconds (iCub's wait state), or until
-    ``until`` holds; ``peak_speed`` is the fastest any joint moved meanwhile (rad/s)."""
+    ``until`` holds; ``peak_speed`` is the fastest any joint moved meanwhile (rad/s), and
+    ``peak_joint`` which (an index into the body's movable joints)."""
 
     def __init__(
         self, description: str, duration: float, until: Callable[[], bool] | None = None
@@ -159,13 +160,17 @@ class Hold(Motion):
         self.duration = duration
         self.until = until
         self.peak_speed = 0.0
+        self.peak_joint = 0
 
     @property
     def timeout(self) -> float:
         return self.duration + TIMESTEP
 
     def tick(self, body: Embodiment, elapsed: float) -> MotionResult | None:
-        self.peak_speed = max(self.peak_speed, float(np.abs(body.joint_velocities()).max()))
+        speeds = np.abs(body.joint_velocities())
+        fastest = int(speeds.argmax())
+        if speeds[fastest] > self.peak_speed:
+            self.peak_speed, self.peak_joint = float(speeds[fastest]), fastest
         if self.until is not None and self.until():
             return MotionResult(True, stopped_early=True)
         return MotionResult(True) if elapsed >= self.duration else None

@@ -41,8 +41,12 @@ def stop(body: Embodiment) -> Program:
     drift = float(np.linalg.norm(body.tool_pose()[0] - start))
     measured = {"peak_joint_speed": hold.peak_speed, "hand_drift": drift}
     if hold.peak_speed >= STILL_SPEED:
+        joint = body.names[hold.peak_joint]
         return Outcome(
-            False, f"a joint moved at {hold.peak_speed:.3f} rad/s while holding", measured
+            False,
+            f"stop: {joint} moved at {hold.peak_speed:.3f} rad/s while holding"
+            f" (still is below {STILL_SPEED:g} rad/s)",
+            measured,
         )
     return Outcome(
         True,
