@@ -1,0 +1,125 @@
+"""How well and how fast iCub's fingers grasp: success over many episodes, and speed.
+
+    python benchmarks/bench_grasp.py                      # 14 words x 100 seeds on iCub
+    python benchmarks/bench_grasp.py --seeds 10 --words GIVE,PICK
+    python benchmarks/bench_grasp.py --robot panda --seeds 5
+    python benchmarks/bench_grasp.py --adversarial 20     # frictionless and 100 kg cubes only
+
+For every word of the paper's lexicon and every seed (the default scene, the object placed by
+the seed): the share of GRASP actions achieved (target: at least 95 %), the share of whole
+words achieved, the failure reasons counted; the real-time factor of the episodes on one core
+(simulated over wall time, planning included; target: at least 3x) and the physics-only factor
+(simulated time over the time spent in PyBullet's step). Then GRASP on a frictionless cube and
+on a 100 kg cube, which must never be achieved (target: 0 %).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from collections import Counter
+
+import numpy as np
+
+import kb
+from sim.queue import ActionQueue
+from sim.run import ROBOTS, embodiment
+from sim.scene import Scene, SceneObject
+from sim.world import World
+
+
+class TimedWorld(World):
+    """A world that adds up the wall time of its physics steps."""
+
+    physics = 0.0
+
+    def step(self) -> None:
+        started = time.perf_counter()
+        super().step()
+        TimedWorld.physics += time.perf_counter() - started
+
+
+def run(plan: list[str], robot: str, seed: int, scene: Scene) -> tuple[list, float, float]:
+    """The action records of ``plan``, the episode's wall seconds and its simulated seconds."""
+    assert scene.object is not None
+    world = TimedWorld(scene, scene.object.place(np.random.default_rng(seed)))
+    body = embodiment(robot, world, False)
+    queue = ActionQueue(world, body)
+    for name in plan:
+        queue.push_action(name)
+    started = time.perf_counter()
+    records = queue.run()
+    wall = time.perf_counter() - started
+    body.close()
+    world.close()
+    return records, wall, world.time
+
+
+def _rate(hits: int, total: int) -> str:
+    return f"{100 * hits / total:5.1f} % ({hits}/{total})" if total else "  n/a"
+
+
+def words(robot: str, seeds: int, names: list[str] | None) -> None:
+    base = kb.load()
+    grasps = achieved = episodes = 0
+    grasped = 0
+    reasons: Counter[str] = Counter()
+    wall = simulated = 0.0
+    TimedWorld.physics = 0.0
+    for word in names or base.names:
+        plan = [base[p].motor for p in base.expand(word).sequence]
+        for seed in range(seeds):
+            records, seconds, sim_time = run(plan, robot, seed, Scene())
+            wall += seconds
+            simulated += sim_time
+            episodes += 1
+            achieved += all(r.achieved for r in records)
+            for record in records:
+                if record.name == "grasp":
+                    grasps += 1
+                    grasped += record.achieved
+                if not record.achieved:
+                    reasons[f"{record.name}: {record.reason[:90]}"] += 1
+        print(f"  {word}: done ({seeds} seeds)", flush=True)
+    print(f"{robot}, {seeds} seeds per word, {episodes} episodes")
+    print(f"  GRASP achieved       {_rate(grasped, grasps)}   target >= 95 %")
+    print(f"  whole word achieved  {_rate(achieved, episodes)}")
+    print(f"  real-time factor     {simulated / wall:5.2f}x   target >= 3x (one core)")
+    print(f"  physics-only factor  {simulated / TimedWorld.physics:5.2f}x")
+    for reason, count in reasons.most_common(10):
+        print(f"    {count:4d}  {reason}")
+
+
+def adversarial(robot: str, seeds: int) -> None:
+    for label, spec in (
+        ("frictionless cube", SceneObject(friction=0.0)),
+        ("100 kg cube", SceneObject(mass=100.0)),
+    ):
+        hits = 0
+        examples: Counter[str] = Counter()
+        for seed in range(seeds):
+            records, _, _ = run(["grasp"], robot, seed, Scene(object=spec))
+            hits += records[0].achieved
+            examples[records[0].reason[:90]] += 1
+        print(f"  GRASP of a {label:18s} achieved {_rate(hits, seeds)}   target 0 %")
+        for reason, count in examples.most_common(3):
+            print(f"    {count:4d}  {reason}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--robot", choices=ROBOTS, default="icub")
+    parser.add_argument("--seeds", type=int, default=100)
+    parser.add_argument("--words", help="comma-separated words (default: all 14)")
+    parser.add_argument(
+        "--adversarial", type=int, default=20, help="seeds for the frictionless and heavy cubes"
+    )
+    args = parser.parse_args()
+    if args.seeds:
+        words(args.robot, args.seeds, args.words.split(",") if args.words else None)
+    if args.adversarial:
+        adversarial(args.robot, args.adversarial)
+
+
+if __name__ == "__main__":
+    main()

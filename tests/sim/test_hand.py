@@ -1,0 +1,149 @@
+"""iCub's fingered hand and the object checks that cannot be fooled: a grasp holds by contact and
+friction only, a closed fist is not a grasp, and an object must rest on the table top."""
+
+import numpy as np
+import pytest
+
+from sim import Scene, SceneObject, simulate
+from sim.icub import ICub
+from sim.outcome import settle, table_check
+from sim.queue import ActionQueue
+from sim.world import World
+
+
+@pytest.fixture
+def icub():
+    """A world with the default scene and iCub in it; closed afterwards."""
+    scene = Scene()
+    world = World(scene, (0.26, -0.13))
+    body = ICub(world)
+    yield world, body
+    body.close()
+    world.close()
+
+
+def _run(world, body, plan):
+    queue = ActionQueue(world, body)
+    for name in plan:
+        queue.push_action(name)
+    return queue.run()
+
+
+def test_the_icub_hand_has_eleven_finger_joints_that_move(icub):
+    world, body = icub
+    assert len(body.hand.joints) == 11
+    (closed,) = _run(world, body, ["close_hand"])
+    assert closed.achieved, closed.reason
+    assert body.hand.at("close")  # measured joint positions, not a flag
+    (opened,) = _run(world, body, ["open_hand"])
+    assert opened.achieved, opened.reason
+    assert body.hand.at("open") and not body.hand.at("close")
+
+
+def test_a_closed_fist_touching_the_side_of_the_object_does_not_hold_it(icub):
+    world, body = icub
+    _run(world, body, ["close_hand"])
+    # Put the object against the side of the closed hand.
+    palm = body.hand.palm_links()[0]
+    low, high = world.client.getAABB(body.body, palm)
+    beside = (high[0] + 0.026, (low[1] + high[1]) / 2, (low[2] + high[2]) / 2)
+    world.client.resetBasePositionAndOrientation(world.object, beside, (0, 0, 0, 1))
+    world.client.changeDynamics(world.object, -1, mass=0.0)  # it stays where it is put
+    for _ in range(5):
+        world.step()
+    assert not body.holding()
+    (closed,) = _run(world, body, ["close_hand"])
+    assert "on the object" not in closed.reason
+
+
+@pytest.mark.slow
+def test_a_frictionless_cube_cannot_be_grasped():
+    episode = simulate(["grasp"], scene=Scene(object=SceneObject(friction=0.0)))
+    (grasp,) = episode.actions
+    assert not grasp.achieved
+    assert "grasp:" in grasp.reason
+
+
+@pytest.mark.slow
+def test_a_hundred_kilogram_cube_cannot_be_lifted():
+    episode = simulate(["grasp"], scene=Scene(object=SceneObject(mass=100.0)))
+    (grasp,) = episode.actions
+    assert not grasp.achieved
+    assert "grasp:" in grasp.reason
+
+
+def test_an_object_rolling_off_the_table_is_not_on_it():
+    scene = Scene(object=SceneObject(shape="sphere", position=(0.55, -0.13)))
+    world = World(scene, scene.object.position)
+    try:
+        world.client.resetBaseVelocity(world.object, (0.6, 0.0, 0.0))
+        for _ in range(240):
+            world.step()
+        reason = table_check(world)
+        assert reason is not None and "outside the table top" in reason
+    finally:
+        world.close()
+
+
+def test_an_object_still_rolling_is_judged_only_once_at_rest_or_timed_out(icub):
+    world, body = icub
+    world.client.resetBaseVelocity(world.object, (0.0, 0.3, 0.0))
+    program = settle(world)
+    motion = next(program)
+    elapsed = 0.0
+    while (result := motion.tick(body, elapsed)) is None and elapsed < motion.timeout:
+        body.apply()
+        world.step()
+        elapsed += 1 / 240
+    with pytest.raises(StopIteration) as finished:
+        program.send(result)
+    # A cube slides to a stop on the table: at rest, and judged after it stopped.
+    assert finished.value.value is None
+    assert world.object_speed() < 0.01
+
+
+def test_an_object_on_the_floor_fails_release(icub):
+    world, body = icub
+    world.client.resetBasePositionAndOrientation(world.object, (0.3, -0.13, 0.025), (0, 0, 0, 1))
+    (release,) = _run(world, body, ["release"])
+    assert not release.achieved
+    assert "table" in release.reason and "below the table top" in release.reason
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [0, 2])
+def test_tidy_up_holds_still_at_its_stop(seed):
+    # TIDY_UP = GRASP, PULL, RELEASE, STOP: the STOP after releasing must find iCub still.
+    episode = simulate(["grasp", "pull", "release", "stop"], seed=seed)
+    stop = episode.actions[-1]
+    assert stop.achieved, stop.reason
+
+
+def test_a_failing_stop_names_the_joint_and_its_speed(icub):
+    world, body = icub
+    body.targets[body.index["r_elbow"]] += 0.5  # the elbow is still on its way
+    (stop,) = _run(world, body, ["stop"])
+    assert not stop.achieved
+    assert "r_elbow" in stop.reason and "rad/s" in stop.reason
+
+
+def test_the_magnet_hand_is_an_explicit_option_named_in_the_episode():
+    default = simulate(["smile"], seed=0)
+    magnet = simulate(["smile"], seed=0, hand="magnet")
+    assert default.as_json()["hand"] == "fingers"
+    assert magnet.as_json()["hand"] == "magnet"
+
+
+def test_the_hand_bears_the_weight_of_what_it_holds():
+    episode = simulate(["grasp"], seed=0)
+    assert episode.actions[0].achieved, episode.actions[0].reason
+    load = episode.actions[0].measured["load"]
+    assert load == pytest.approx(0.1 * 9.81, rel=0.25)
+
+
+def test_grasp_contacts_are_on_opposing_sides():
+    episode = simulate(["grasp"], seed=0)
+    grasp = episode.actions[0]
+    assert grasp.achieved, grasp.reason
+    assert "thumb" in grasp.reason and "opposing sides" in grasp.reason
+    assert np.isfinite(grasp.measured["rise"])
