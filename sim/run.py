@@ -28,6 +28,10 @@ if TYPE_CHECKING:
     from sim.world import World
 
 
+SETTLE_STEPS = 120
+"""Physics steps (0.5 s) the robot settles for at home before the world is remembered."""
+
+
 class Simulator:
     """``robot`` (a name of :data:`sim.robots.ROBOTS`) seated at the table of ``scene``.
 
@@ -58,6 +62,11 @@ class Simulator:
         except BaseException:
             self.world.close()
             raise
+        # The robot settles under gravity on its motors before the state every episode starts
+        # from is taken: a STOP at the start of an episode finds it still.
+        for _ in range(SETTLE_STEPS):
+            self.body.apply()
+            self.world.step()
         self.world.remember()
 
     def __enter__(self) -> Simulator:
