@@ -19,40 +19,32 @@ import argparse
 import time
 from collections import Counter
 
-import numpy as np
-
 import kb
-from sim.queue import ActionQueue
-from sim.run import ROBOTS, embodiment
+from sim.robots import ROBOTS
+from sim.run import Simulator
 from sim.scene import Scene, SceneObject
-from sim.world import World
 
 
-class TimedWorld(World):
-    """A world that adds up the wall time of its physics steps."""
+class Timed:
+    """A simulator whose world adds up the wall time of its physics steps."""
 
-    physics = 0.0
+    def __init__(self, robot: str) -> None:
+        self.simulator = Simulator(robot)
+        self.physics = 0.0
+        step = self.simulator.world.step
 
-    def step(self) -> None:
+        def timed_step() -> None:
+            started = time.perf_counter()
+            step()
+            self.physics += time.perf_counter() - started
+
+        self.simulator.world.step = timed_step  # type: ignore[method-assign]
+
+    def run(self, plan: list[str], seed: int, scene: Scene) -> tuple[list, float, float]:
+        """The action records of ``plan``, the episode's wall and simulated seconds."""
         started = time.perf_counter()
-        super().step()
-        TimedWorld.physics += time.perf_counter() - started
-
-
-def run(plan: list[str], robot: str, seed: int, scene: Scene) -> tuple[list, float, float]:
-    """The action records of ``plan``, the episode's wall seconds and its simulated seconds."""
-    assert scene.object is not None
-    world = TimedWorld(scene, scene.object.place(np.random.default_rng(seed)))
-    body = embodiment(robot, world, False)
-    queue = ActionQueue(world, body)
-    for name in plan:
-        queue.push_action(name)
-    started = time.perf_counter()
-    records = queue.run()
-    wall = time.perf_counter() - started
-    body.close()
-    world.close()
-    return records, wall, world.time
+        episode = self.simulator.run(plan, seed, scene=scene)
+        return list(episode.actions), time.perf_counter() - started, episode.duration
 
 
 def _rate(hits: int, total: int) -> str:
@@ -61,15 +53,15 @@ def _rate(hits: int, total: int) -> str:
 
 def words(robot: str, seeds: int, names: list[str] | None) -> None:
     base = kb.load()
+    timed = Timed(robot)
     grasps = achieved = episodes = 0
     grasped = 0
     reasons: Counter[str] = Counter()
     wall = simulated = 0.0
-    TimedWorld.physics = 0.0
     for word in names or base.names:
         plan = [base[p].motor for p in base.expand(word).sequence]
         for seed in range(seeds):
-            records, seconds, sim_time = run(plan, robot, seed, Scene())
+            records, seconds, sim_time = timed.run(plan, seed, Scene())
             wall += seconds
             simulated += sim_time
             episodes += 1
@@ -85,12 +77,13 @@ def words(robot: str, seeds: int, names: list[str] | None) -> None:
     print(f"  GRASP achieved       {_rate(grasped, grasps)}   target >= 95 %")
     print(f"  whole word achieved  {_rate(achieved, episodes)}")
     print(f"  real-time factor     {simulated / wall:5.2f}x   target >= 3x (one core)")
-    print(f"  physics-only factor  {simulated / TimedWorld.physics:5.2f}x")
+    print(f"  physics-only factor  {simulated / timed.physics:5.2f}x")
     for reason, count in reasons.most_common(10):
         print(f"    {count:4d}  {reason}")
 
 
 def adversarial(robot: str, seeds: int) -> None:
+    timed = Timed(robot)
     for label, spec in (
         ("frictionless cube", SceneObject(friction=0.0)),
         ("100 kg cube", SceneObject(mass=100.0)),
@@ -98,7 +91,7 @@ def adversarial(robot: str, seeds: int) -> None:
         hits = 0
         examples: Counter[str] = Counter()
         for seed in range(seeds):
-            records, _, _ = run(["grasp"], robot, seed, Scene(object=spec))
+            records, _, _ = timed.run(["grasp"], seed, Scene(object=spec))
             hits += records[0].achieved
             examples[records[0].reason[:90]] += 1
         print(f"  GRASP of a {label:18s} achieved {_rate(hits, seeds)}   target 0 %")
@@ -108,7 +101,7 @@ def adversarial(robot: str, seeds: int) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--robot", choices=ROBOTS, default="icub")
+    parser.add_argument("--robot", choices=ROBOTS.names(), default="icub")
     parser.add_argument("--seeds", type=int, default=100)
     parser.add_argument("--words", help="comma-separated words (default: all 14)")
     parser.add_argument(

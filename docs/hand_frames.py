@@ -19,6 +19,7 @@ from sim.embodiment import Embodiment
 from sim.icub import ICub
 from sim.queue import ActionQueue
 from sim.recording import Camera
+from sim.run import SETTLE_STEPS
 from sim.scene import Scene
 from sim.world import World
 
@@ -51,8 +52,11 @@ def main() -> None:
     start = scene.object.place(np.random.default_rng(0))
     world = World(scene, start)
     body = ICub(world)
-    target = (start[0], start[1], scene.table.height + 0.04)
-    camera = Camera(eye=(start[0] + 0.05, start[1] - 0.30, target[2] + 0.08), target=target)
+    for _ in range(SETTLE_STEPS):  # as a simulator does before its first episode
+        body.apply()
+        world.step()
+    target = (start[0], start[1], scene.table.height + 0.05)
+    camera = Camera(eye=(start[0] + 0.22, start[1] - 0.24, target[2] + 0.10), target=target)
     moments = Moments(camera)
     queue = ActionQueue(world, body, [moments])
     queue.push_action("grasp")
