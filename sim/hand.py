@@ -108,8 +108,13 @@ class Grip:
         digits = ([THUMB] if self.thumb else []) + list(self.fingers)
         if not digits:
             return "no finger touches the object"
-        sides = "on opposing sides" if self.opposed else "not on opposing sides"
-        return f"{', '.join(digits)} touch it {sides} ({self.normal_force:.1f} N)"
+        verb = "touches" if len(digits) == 1 else "touch"
+        sides = (
+            ""
+            if len(digits) == 1
+            else (" on opposing sides" if self.opposed else " not on opposing sides")
+        )
+        return f"{', '.join(digits)} {verb} it{sides} ({self.normal_force:.1f} N)"
 
 
 class Hand:

@@ -193,7 +193,7 @@ def run_word(
     force: bool = False,
     gui: bool = False,
     self_collision: bool = False,
-    hand: str = "fingers",
+    hand: str | None = None,
     on_action: Callable[[ActionRecord], None] | None = None,
 ) -> RunResult:
     """Run ``word`` (its expansion, or what the network of ``checkpoint`` generates) on
@@ -202,7 +202,8 @@ def run_word(
     ``frames`` (a directory), ``video`` (.mp4 or .gif) and ``trajectory`` (CSV) are written
     whole; one that exists is refused unless ``force`` (an empty frames directory counts as
     new). ``on_action`` gets each action's record as soon as it is over. ``hand`` is how
-    iCub holds (``"fingers"``, or ``"magnet"``: a constraint, named in the episode).
+    iCub holds (``"fingers"``, its default, or ``"magnet"``: a constraint, named in the
+    episode); None leaves each robot its own hand.
     """
     import sim
 

@@ -98,9 +98,8 @@ scene_option = click.option(
 @click.option(
     "--hand",
     type=click.Choice(["fingers", "magnet"]),
-    default="fingers",
-    show_default=True,
-    help="How iCub holds: its fingers (contact and friction) or a magnet (a constraint).",
+    help="How iCub holds: its fingers (contact and friction, the default) or a magnet (a"
+    " constraint).",
 )
 @quiet_option
 def run(
@@ -121,7 +120,7 @@ def run(
     network_seed: int | None,
     stop_on_failure: bool,
     self_collision: bool,
-    hand: str,
+    hand: str | None,
     quiet: bool,
 ) -> None:
     """Run WORD's primitives on the simulated robot and check every physical outcome.

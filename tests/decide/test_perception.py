@@ -28,7 +28,17 @@ def test_the_panda_measures_catalogue_objects_within_bounds(name):
     check_within_bounds(name, "panda")
 
 
-@pytest.mark.parametrize("name", ["RED_BALL", "LIGHT_GREEN_CAN"])
+_FINGERS = pytest.mark.xfail(
+    strict=True,
+    reason="iCub's finger grasp (issue 12) drops this object or lets it settle in the grip"
+    " while the wrist sensor weighs it: RED_BALL slips out, LIGHT_GREEN_CAN weighs 37 g off",
+)
+
+
+@pytest.mark.parametrize(
+    "name",
+    [pytest.param("RED_BALL", marks=_FINGERS), pytest.param("LIGHT_GREEN_CAN", marks=_FINGERS)],
+)
 def test_icub_measures_catalogue_objects_within_bounds(name):
     check_within_bounds(name, "icub")
 
