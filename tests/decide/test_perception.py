@@ -30,14 +30,13 @@ def test_the_panda_measures_catalogue_objects_within_bounds(name):
 
 _FINGERS = pytest.mark.xfail(
     strict=True,
-    reason="iCub's finger grasp (issue 12) drops this object or lets it settle in the grip"
-    " while the wrist sensor weighs it: RED_BALL slips out, LIGHT_GREEN_CAN weighs 37 g off",
+    reason="iCub's finger grasp (issue 12) squeezes a 4.3 cm ball out as the fingers close",
 )
 
 
 @pytest.mark.parametrize(
     "name",
-    [pytest.param("RED_BALL", marks=_FINGERS), pytest.param("LIGHT_GREEN_CAN", marks=_FINGERS)],
+    [pytest.param("RED_BALL", marks=_FINGERS), "LIGHT_GREEN_CAN"],
 )
 def test_icub_measures_catalogue_objects_within_bounds(name):
     check_within_bounds(name, "icub")
