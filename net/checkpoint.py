@@ -33,7 +33,7 @@ from groundwork.errors import UnknownNameError
 from kb.knowledge import KnowledgeBase
 from net.architecture import ARCHITECTURES, Network, architecture
 from net.config import TrainingConfig
-from net.errors import CheckpointError
+from net.errors import CheckpointError, MissingCheckpointError, SeedChoiceError
 from net.results import LevelResult, TrainingRun
 
 if TYPE_CHECKING:
@@ -292,26 +292,22 @@ def read_meta(directory: Path, seed: int | None = None) -> tuple[CheckpointMeta,
             if directory.exists()
             else "no such checkpoint directory"
         )
-        raise CheckpointError(directory, problem, "give the --out directory of kb train")
+        raise MissingCheckpointError(directory, problem, "give the directory a training run wrote")
     if not _seed_files(directory.iterdir()):
-        raise CheckpointError(
-            directory, "holds no checkpoint (no seed-K.json)", "train one with kb train --out"
+        raise MissingCheckpointError(
+            directory, "holds no checkpoint (no seed-K.json)", "train one there first"
         )
     manifest = files.check_complete(directory, kind=KIND)
     found = _seed_files(directory / name for name in manifest.files)
     seeds = sorted(found)
     if seed is None and len(seeds) > 1:
-        raise CheckpointError(
-            directory,
-            f"holds {len(seeds)} seeds ({_spans(seeds)})",
-            "choose one (--network-seed)",
+        raise SeedChoiceError(
+            directory, f"holds {len(seeds)} seeds ({_spans(seeds)})", "choose one of them"
         )
     chosen = seeds[0] if seed is None else seed
     if chosen not in found:
-        raise CheckpointError(
-            directory,
-            f"has no seed {chosen}; it holds {_spans(seeds)}",
-            "choose one of those (--network-seed)",
+        raise SeedChoiceError(
+            directory, f"has no seed {chosen}; it holds {_spans(seeds)}", "choose one of those"
         )
     path = found[chosen]
     files.check_complete(directory, kind=KIND, verify=[path.name])

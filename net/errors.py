@@ -25,3 +25,13 @@ class ConfigError(UsageError):
         self.problem = problem
         self.hint = hint
         super().__init__(f"{where}: {problem}" + (f"; {hint}" if hint else ""))
+
+
+class MissingCheckpointError(CheckpointError):
+    """A checkpoint directory that does not exist or holds no trained network (exit 2)."""
+
+    exit_code = UsageError.exit_code
+
+
+class SeedChoiceError(CheckpointError):
+    """A checkpoint of several seeds given without one of them, or with one it does not hold."""

@@ -16,7 +16,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from groundwork import files
 from groundwork.errors import GroundworkError
-from net.errors import CheckpointError
+from net.errors import CheckpointError, MissingCheckpointError
 from net.perception import INPUTS, Pathway, PathwayConfig
 
 FORMAT = "groundwork-perception-checkpoint"
@@ -96,9 +96,9 @@ def load_pathway(
 
     path = directory / META
     if not path.is_file():
-        raise CheckpointError(
+        raise MissingCheckpointError(
             directory, "holds no perceptual pathway (no perception.json)",
-            "train one on the object catalogue (kb train --objects FILE --out DIR)",
+            "train one on the object catalogue",
         )  # fmt: skip
     files.check_complete(directory, kind="checkpoint", verify=[META, WEIGHTS])
     try:

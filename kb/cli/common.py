@@ -12,11 +12,10 @@ import click
 import click.shell_completion
 
 from groundwork import files
-from groundwork.errors import GroundworkError, OutputError, OutputExistsError
+from groundwork.errors import GroundworkError, OutputError
 from kb.errors import LexiconError
 from kb.knowledge import KnowledgeBase
 from kb.load import load
-from sim.errors import DisplayError
 from sim.names import MOTOR_PROGRAM_NAMES
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -81,13 +80,18 @@ def echo_json(data: object) -> None:
     click.echo(text)
 
 
-CLI_HINTS: dict[type[GroundworkError], str] = {
-    OutputExistsError: "pass --force to replace it",
-    DisplayError: "run without --gui",
-    LexiconError: "fix them (kb validate lists them all)",
+CLI_HINTS: dict[str, str] = {
+    "groundwork.errors:OutputExistsError": "pass --force to replace it",
+    "sim.errors:DisplayError": "run without --gui",
+    "kb.errors:LexiconError": "fix them (kb validate lists them all)",
+    "kb.errors:ExpansionTooLongError": "kb expand WORD --limit N shows a part of it",
+    "net.errors:SeedChoiceError": "pass --network-seed",
+    "net.errors:MissingCheckpointError": "kb train --out DIR writes one (--objects FILE adds the"
+    " perceptual pathway)",
 }
-"""What the command line adds to a library error: the option that helps (the libraries never
-name options)."""
+"""What the command line adds to a library error (``module:class`` -> the hint naming the option
+that helps; the libraries never name options). Classes are named, not imported, so that
+rendering an error imports nothing."""
 
 ERROR_PREFIX = "kb: error: "
 """The one prefix of every error the command prints (usage errors also show the usage line)."""
@@ -96,8 +100,9 @@ ERROR_PREFIX = "kb: error: "
 def hint_for(error: GroundworkError) -> str | None:
     """The command-line hint for ``error``, from the closest class in ``CLI_HINTS``."""
     for cls in type(error).__mro__:
-        if cls in CLI_HINTS:
-            return CLI_HINTS[cls]
+        hint = CLI_HINTS.get(f"{cls.__module__}:{cls.__qualname__}")
+        if hint is not None:
+            return hint
     return None
 
 

@@ -126,3 +126,14 @@ def test_help_and_validate_import_neither_torch_nor_pybullet():
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     )
     assert result.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_every_cli_hint_names_an_error_class_that_exists():
+    import importlib
+
+    from groundwork.errors import GroundworkError
+    from kb.cli.common import CLI_HINTS
+
+    for target in CLI_HINTS:
+        module, name = target.split(":")
+        assert issubclass(getattr(importlib.import_module(module), name), GroundworkError)

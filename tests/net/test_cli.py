@@ -117,7 +117,7 @@ def test_activate_json(runner, trained):
     ("args", "message", "status"),
     [
         (["ACCETP"], "unknown word 'ACCETP'; did you mean 'ACCEPT'?", 2),
-        (["ACCEPT"], "holds 2 seeds (0-1); choose one (--network-seed)", 1),
+        (["ACCEPT"], "holds 2 seeds (0-1); choose one of them\nkb: hint: pass --network-seed", 1),
         (["ACCEPT", "--network-seed", "7"], "has no seed 7", 1),
     ],
 )
