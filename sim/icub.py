@@ -205,7 +205,8 @@ class ICub(Embodiment):
             orientation = self.client.getBasePositionAndOrientation(self.world.object)[1]
             spin = self.client.getEulerFromQuaternion(orientation)[2]
             faces = [spin + OPPOSITION + k * np.pi / 2 for k in range(4)]
-            yaws = sorted(faces, key=lambda yaw: abs(_wrap(yaw - yaws[0])))
+            # The other turns stay as fallbacks for where none of these is reachable.
+            yaws = sorted(faces, key=lambda yaw: abs(_wrap(yaw - yaws[0]))) + yaws
         return [self.palm_down(yaw, tilt) for tilt in tilts for yaw in yaws]
 
     def away_pose(self) -> Pose:
