@@ -4,6 +4,7 @@ decision accuracy and likeness RMSE over network seeds, with true and with perce
     python benchmarks/bench_decide.py                      # both robots, 30 network seeds
     python benchmarks/bench_decide.py --robots panda --seeds 50
     python benchmarks/bench_decide.py --objects my_objects.yaml --robot-seed 3
+    python benchmarks/bench_decide.py --robots icub --hand magnet   # iCub's constraint grasp
 
 Perception: every object of the catalogue is put on the table (``--robot-seed`` places it)
 and PERCEIVE measures it; the mean absolute error of mass, size and colour (over the three
@@ -40,6 +41,7 @@ def main() -> None:
     parser.add_argument("--objects", type=Path, help="the catalogue (default: the shipped one)")
     parser.add_argument("--seeds", type=int, default=30, help="network seeds (default 30)")
     parser.add_argument("--robot-seed", type=int, default=0, help="places the objects")
+    parser.add_argument("--hand", choices=["fingers", "magnet"], help="how iCub holds")
     args = parser.parse_args()
 
     catalogue = load_catalogue(args.objects)
@@ -60,7 +62,7 @@ def main() -> None:
         started = time.perf_counter()
         perceived, failures, errors = {}, [], []
         for obj in catalogue.objects:
-            result = perceive(scene_of(obj), robot=robot, seed=args.robot_seed)
+            result = perceive(scene_of(obj), robot=robot, seed=args.robot_seed, hand=args.hand)
             if result.features is None:
                 failures.append(f"{obj.name}: {result.failure}")
                 continue

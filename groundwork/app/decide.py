@@ -140,16 +140,18 @@ def perceive(
     frames: Path | None = None,
     video: Path | None = None,
     force: bool = False,
+    hand: str | None = None,
 ) -> Perception:
     """Let ``robot`` perceive the object of ``scene`` (PERCEIVE, one episode); ``frames`` and
-    ``video`` record it (an existing one is refused unless ``force``)."""
+    ``video`` record it (an existing one is refused unless ``force``); ``hand`` is how it
+    holds, when it has a choice (iCub: ``"fingers"`` or ``"magnet"``)."""
     import sim
     from groundwork.app.robot import check_outputs
     from sim.perception import Features
 
     check_outputs(frames, video, None, force)
     episode = sim.simulate(["perceive"], robot=robot, seed=seed, scene=scene,
-                           frames=frames, video=video, force=force)  # fmt: skip
+                           frames=frames, video=video, force=force, hand=hand)  # fmt: skip
     action = episode.actions[0]
     if not action.achieved:
         return Perception(episode, None, action.reason)
@@ -290,6 +292,7 @@ def decide(
     frames: Path | None = None,
     video: Path | None = None,
     force: bool = False,
+    hand: str | None = None,
     on_training: Callable[[Catalogue], None] | None = None,
 ) -> Decision:
     """Perceive the object (catalogue ``object_name``, or the object of ``scene_path``), judge
@@ -325,7 +328,7 @@ def decide(
     if checkpoint is None and on_training is not None:
         on_training(catalogue)
     trained, pathway, used_seed = _pathway(catalogue, checkpoint, network_seed, threshold)
-    perception = perceive(scene, robot, seed, *_recordings(frames, video, "perceive"), force)
+    perception = perceive(scene, robot, seed, *_recordings(frames, video, "perceive"), force, hand)
     true = _true_features(scene)
     name = obj.name if obj is not None else None
     if perception.features is None:
@@ -339,7 +342,7 @@ def decide(
     run = run_word(
         base, word, robot=robot, seed=seed, scene=scene, checkpoint=checkpoint,
         network_seed=used_seed if checkpoint else None, frames=where, video=recording,
-        force=force,
+        force=force, hand=hand,
     )  # fmt: skip
     return Decision(name, true, perception, likeness, threshold, word, run, trained, used_seed)
 

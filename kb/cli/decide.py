@@ -59,6 +59,12 @@ if TYPE_CHECKING:
     help="Save the chosen word's episode as a video (.mp4 or .gif); PERCEIVE's goes "
     "beside it as STEM-perceive.SUFFIX.",
 )
+@click.option(
+    "--hand",
+    type=click.Choice(["fingers", "magnet"]),
+    help="How iCub holds (to lift and weigh the object, and for the word): its fingers (the"
+    " default) or a magnet (a constraint).",
+)
 @click.option("--force", is_flag=True, help="Replace frames and videos that exist.")
 @quiet_option
 def decide(
@@ -76,6 +82,7 @@ def decide(
     output_format: str,
     frames: Path | None,
     video: Path | None,
+    hand: str | None,
     force: bool,
     quiet: bool,
 ) -> None:
@@ -116,6 +123,7 @@ def decide(
         frames=frames,
         video=video,
         force=force,
+        hand=hand,
         on_training=training,
     )
     if result.trained is not None and not quiet:

@@ -62,3 +62,11 @@ def test_an_object_that_slips_from_the_fingers_is_not_weighed():
     perception = perceive(slippery, robot="panda", seed=0)
     assert perception.features is None
     assert "cannot lift" in perception.failure
+
+
+def test_icub_weighs_with_either_hand():
+    obj = CATALOGUE["HEAVY_BLUE_BLOCK"]
+    for hand in ("fingers", "magnet"):
+        perception = perceive(scene_of(obj), robot="icub", seed=0, hand=hand)
+        assert perception.failure is None, (hand, perception.failure)
+        assert abs(perception.features.mass - obj.mass) < BOUNDS["mass"], hand
