@@ -17,9 +17,9 @@ Two senses, both the robot's own:
   (iCub's elbow, the Panda's wrist); it sets the object down, lifts the empty hand, holds still
   and reads again (the tare). The vertical difference of the two forces is its weight.
 
-The outcome is achieved when every measurement was made: the object seen, lifted and set
-back on the table. What was measured goes into the action's ``measured`` values;
-:meth:`Features.from_measured` reads them back.
+The outcome is achieved when every measurement was made: the object seen, lifted and let go
+(where it went after, if not at rest on the table, the reason says). What was measured goes
+into the action's ``measured`` values; :meth:`Features.from_measured` reads them back.
 """
 
 from __future__ import annotations
@@ -287,14 +287,16 @@ def perceive(body: Embodiment) -> Program:
         return Outcome(False, f"perceive: cannot lift the object to weigh it: {lifted.reason}")
     loaded = Weigh("weigh the object held up", joint)
     yield loaded
-    # RELEASE sets the object down and lifts the open hand clear of it: the tare.
+    # RELEASE sets the object down and lifts the open hand clear of it: the tare. An object
+    # that then rolls away was weighed all the same; the reason says where it went.
     put_down = yield from release(body)
-    if not put_down.achieved:
-        return Outcome(False, f"perceive: cannot set the object down: {put_down.reason}")
+    if body.holding():
+        return Outcome(False, f"perceive: cannot let go of the object: {put_down.reason}")
+    note = "" if put_down.achieved else f" (then {put_down.reason})"
     empty = Weigh("weigh the empty hand (tare)", joint)
     yield empty
     # The weight is what the object adds along the vertical: a push of the object against the
     # forearm (outside the hand) adds horizontal force at the sensor, not weight.
     measured["mass"] = max(0.0, float(loaded.force[2] - empty.force[2])) / GRAVITY
     features = Features.from_measured(measured)
-    return Outcome(True, f"measured {features.describe()}", measured)
+    return Outcome(True, f"measured {features.describe()}{note}", measured)
