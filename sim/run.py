@@ -7,6 +7,7 @@ most of an episode's setup); :func:`simulate` runs one episode in a new simulato
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -15,6 +16,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from groundwork.files import atomic_path
+from sim.assets import cache_dir
 from sim.episode import ActionRecord, Episode
 from sim.errors import UnknownMotorProgramError, UsageError
 from sim.names import MOTOR_PROGRAM_NAMES
@@ -64,9 +67,7 @@ class Simulator:
             raise
         # The robot settles under gravity on its motors before the state every episode starts
         # from is taken: a STOP at the start of an episode finds it still.
-        for _ in range(SETTLE_STEPS):
-            self.body.apply()
-            self.world.step()
+        settle(self.world, self.body, (robot, self_collision, hand))
         self.world.remember()
 
     def __enter__(self) -> Simulator:
@@ -129,6 +130,40 @@ class Simulator:
             actions=tuple(records),
             trajectory=tracker.trajectory() if tracker is not None else None,
         )
+
+
+def settle(world: World, body: Embodiment, setup: tuple[object, ...]) -> None:
+    """Let ``body`` settle for ``SETTLE_STEPS`` under gravity on its motors.
+
+    The settled state is kept in the cache as a ``.bullet`` file, named by a digest of the
+    bodies in the world (every joint, mass and collision shape) and of ``setup``: a later
+    simulator of the same world restores it instead of simulating. The first one restores it
+    too, right after saving it, so that every simulator starts from the very same state.
+    """
+    client = world.client
+    path = cache_dir() / "settled" / f"{_world_digest(world, setup)}.bullet"
+    if not path.is_file():
+        for _ in range(SETTLE_STEPS):
+            body.apply()
+            world.step()
+        with atomic_path(path) as temporary:
+            client.saveBullet(str(temporary))
+    client.restoreState(fileName=str(path))
+
+
+def _world_digest(world: World, setup: tuple[object, ...]) -> str:
+    client = world.client
+    parts: list[object] = [setup, SETTLE_STEPS, client.getAPIVersion(), world.scene.table]
+    for index in range(client.getNumBodies()):
+        uid = client.getBodyUniqueId(index)
+        parts.append(client.getBasePositionAndOrientation(uid))
+        parts.append(client.getCollisionShapeData(uid, -1))
+        for joint in range(client.getNumJoints(uid)):
+            parts.append(client.getJointInfo(uid, joint))
+            parts.append(client.getDynamicsInfo(uid, joint))
+            parts.append(client.getCollisionShapeData(uid, joint))
+            parts.append(client.getJointState(uid, joint)[:2])
+    return hashlib.sha256(repr(parts).encode()).hexdigest()[:24]
 
 
 def object_start(scene: Scene, seed: int | None) -> tuple[float, float] | None:

@@ -12,7 +12,7 @@ import kb
 from groundwork.app.evaluate import Job, Rate, evaluate, run_jobs
 from groundwork.errors import InputError, MissingPackageError, UsageError
 from kb.cli import cli
-from sim import Scene, SceneObject, Simulator, Table, simulate
+from sim import Scene, SceneObject, Simulator, Table, assets, simulate
 from sim.scene_ranges import ObjectRanges, SceneRanges, load_scene_ranges
 
 
@@ -26,6 +26,15 @@ def test_an_episode_on_a_reused_world_is_the_episode_of_a_new_world():
     assert reused.actions == fresh.actions
     assert np.array_equal(reused.trajectory.joints, fresh.trajectory.joints)
     assert np.array_equal(reused.trajectory.object, fresh.trajectory.object)
+
+
+def test_the_settled_state_cached_at_the_first_run_gives_every_later_run(tmp_path, monkeypatch):
+    monkeypatch.setenv(assets.CACHE_VARIABLE, str(tmp_path))
+    first = simulate(["grasp", "stop"], robot="panda", seed=2, trajectory=True)
+    assert len(list((tmp_path / "settled").glob("*.bullet"))) == 1
+    later = simulate(["grasp", "stop"], robot="panda", seed=2, trajectory=True)
+    assert first.actions == later.actions
+    assert np.array_equal(first.trajectory.joints, later.trajectory.joints)
 
 
 def test_a_simulator_refuses_a_scene_with_another_table():
