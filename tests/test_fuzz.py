@@ -13,6 +13,7 @@ import os
 import random
 import string
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -112,24 +113,35 @@ LEXICON_KEYS = [
 ]
 
 
+@contextlib.contextmanager
+def check_only_our_errors() -> Iterator[None]:
+    """Let the block fail only with one of groundwork's errors, shown with exit status 1 or 2;
+    any other exception fails the test."""
+    try:
+        yield
+    except GroundworkError as error:
+        assert error.exit_code in (1, 2), error
+        assert str(error), "an error without a message"
+
+
 @FUZZ
 @given(text=_documents(SCENE_KEYS))
 def test_scenes_raise_only_our_errors(text):
-    with tempfile.TemporaryDirectory() as folder, contextlib.suppress(GroundworkError):
+    with tempfile.TemporaryDirectory() as folder, check_only_our_errors():
         load_scene(_write(Path(folder), "scene.yaml", text))
 
 
 @FUZZ
 @given(text=_documents(CONFIG_KEYS))
 def test_configs_raise_only_our_errors(text):
-    with tempfile.TemporaryDirectory() as folder, contextlib.suppress(GroundworkError):
+    with tempfile.TemporaryDirectory() as folder, check_only_our_errors():
         net.load_config(_write(Path(folder), "config.yaml", text))
 
 
 @FUZZ
 @given(text=_documents(LEXICON_KEYS))
 def test_lexicons_raise_only_our_errors(text):
-    with tempfile.TemporaryDirectory() as folder, contextlib.suppress(GroundworkError):
+    with tempfile.TemporaryDirectory() as folder, check_only_our_errors():
         kb.load([_write(Path(folder), "lexicon.yaml", text)])
 
 
@@ -149,7 +161,7 @@ def test_wordnet_files_raise_only_our_errors(lines):
         for pos in ("noun", "verb", "adj", "adv"):
             (directory / f"index.{pos}").write_text("\n".join(lines), encoding="utf-8")
             (directory / f"data.{pos}").write_text("\n".join(reversed(lines)), encoding="utf-8")
-        with contextlib.suppress(GroundworkError):
+        with check_only_our_errors():
             kb.loads(dictionary_lexicon_text(wordnet_dictionary(directory)))
 
 
@@ -197,5 +209,5 @@ def test_checkpoints_raise_only_our_errors(checkpoint, target, edits, cut, resea
             (copy / "seed-0.json").write_text(json.dumps(meta))
         if reseal:
             _reseal(copy)
-        with contextlib.suppress(GroundworkError):
+        with check_only_our_errors():
             net.load_checkpoint(copy, base, 0)
