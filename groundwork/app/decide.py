@@ -2,11 +2,11 @@
 perceptual pathway judges how much it is liked, and the robot runs ACCEPT or REJECT.
 
 Every function returns data and prints nothing; ``kb decide`` and ``kb train --objects``
-render what these return.
+render what these return. A robot episode is too long for a doctest; docs/python.md runs
+this example (``tests/test_docs.py``)::
 
->>> result = decide(object_name="RED_BALL", robot="panda", seed=0)  # doctest: +SKIP
->>> result.decision, result.episode.achieved  # doctest: +SKIP
-('ACCEPT', True)
+    result = decide(object_name="HEAVY_BLUE_BLOCK", robot="panda")
+    result.decision, result.achieved       # ('REJECT', True)
 """
 
 from __future__ import annotations
