@@ -12,7 +12,37 @@ from kb.errors import UnknownWordError
 from net.config import TrainingConfig
 
 
-class GroundedNet(nn.Module):
+class LocalistWords:
+    """The word inputs both architectures share: one input unit per word of the lexicon.
+
+    A class using it sets ``words`` and ``_index`` and names its first layer ``input_layer``.
+    """
+
+    words: tuple[str, ...]
+    _index: dict[str, int]
+
+    @property
+    def input_layer(self) -> nn.Linear:
+        raise NotImplementedError
+
+    def encode(self, words: Sequence[str]) -> torch.Tensor:
+        """The localist inputs of ``words``: one row each, a single 1 at the word's unit."""
+        weight = self.input_layer.weight
+        rows = torch.zeros(len(words), len(self.words), dtype=weight.dtype)
+        for row, word in enumerate(words):
+            rows[row, self.unit(word)] = 1.0
+        return rows.to(weight.device)
+
+    def unit(self, word: str) -> int:
+        """The input unit of ``word``; raises ``UnknownWordError`` with a suggestion."""
+        try:
+            return self._index[word]
+        except KeyError:
+            guess = closest(word, self.words)
+            raise UnknownWordError(word, (guess,) if guess else ()) from None
+
+
+class GroundedNet(LocalistWords, nn.Module):
     """The paper's network (Fig. 1): a localist input unit per word, in declaration order, one
     sigmoid hidden layer, and a sigmoid output unit per primitive.
 
@@ -53,25 +83,14 @@ class GroundedNet(nn.Module):
         for parameter in self.parameters():
             nn.init.zeros_(parameter)
 
+    @property
+    def input_layer(self) -> nn.Linear:
+        return self.hidden
+
     def forward(self, inputs: torch.Tensor) -> torch.Tensor:
         """Output activations for input vectors of shape (..., words)."""
         slope = self.config.slope
         return torch.sigmoid(slope * self.output(torch.sigmoid(slope * self.hidden(inputs))))
-
-    def encode(self, words: Sequence[str]) -> torch.Tensor:
-        """The localist inputs of ``words``: one row each, a single 1 at the word's unit."""
-        rows = torch.zeros(len(words), len(self.words), dtype=self.hidden.weight.dtype)
-        for row, word in enumerate(words):
-            rows[row, self.unit(word)] = 1.0
-        return rows.to(self.hidden.weight.device)
-
-    def unit(self, word: str) -> int:
-        """The input unit of ``word``; raises ``UnknownWordError`` with a suggestion."""
-        try:
-            return self._index[word]
-        except KeyError:
-            guess = closest(word, self.words)
-            raise UnknownWordError(word, (guess,) if guess else ()) from None
 
     @torch.no_grad()
     def activate(self, word: str) -> dict[str, float]:

@@ -8,15 +8,14 @@ from collections.abc import Sequence
 import torch
 from torch import nn
 
-from groundwork.suggest import closest
-from kb.errors import UnknownWordError
 from net.config import TrainingConfig
+from net.model import LocalistWords
 
 END = "END"
 """The name of the output unit that closes a sequence."""
 
 
-class RecurrentNet(nn.Module):
+class RecurrentNet(LocalistWords, nn.Module):
     """A Jordan network: a localist input unit per word (held over the steps), a sigmoid hidden
     layer that also sees the state units (``state``), and a sigmoid output per primitive plus
     END. The state units hold what was fed back so far: s_0 = 0, s_t = memory s_{t-1} +
@@ -60,6 +59,10 @@ class RecurrentNet(nn.Module):
         for parameter in self.parameters():
             nn.init.zeros_(parameter)
 
+    @property
+    def input_layer(self) -> nn.Linear:
+        return self.input
+
     def forward(
         self, inputs: torch.Tensor, steps: int, fed: torch.Tensor | None = None
     ) -> torch.Tensor:
@@ -78,21 +81,6 @@ class RecurrentNet(nn.Module):
                 total = held + self.state(state)
             outputs.append(torch.sigmoid(slope * self.output(torch.sigmoid(slope * total))))
         return torch.stack(outputs, dim=-2)
-
-    def encode(self, words: Sequence[str]) -> torch.Tensor:
-        """The localist inputs of ``words``: one row each, a single 1 at the word's unit."""
-        rows = torch.zeros(len(words), len(self.words), dtype=self.input.weight.dtype)
-        for row, word in enumerate(words):
-            rows[row, self.unit(word)] = 1.0
-        return rows.to(self.input.weight.device)
-
-    def unit(self, word: str) -> int:
-        """The input unit of ``word``; raises ``UnknownWordError`` with a suggestion."""
-        try:
-            return self._index[word]
-        except KeyError:
-            guess = closest(word, self.words)
-            raise UnknownWordError(word, (guess,) if guess else ()) from None
 
     @torch.no_grad()
     def steps(self, word: str) -> list[dict[str, float]]:
