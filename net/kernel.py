@@ -27,14 +27,10 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 from numba import njit
 
-from groundwork.cache import cache_dir
-
-if not numba.config.CACHE_DIR:  # compiled once into the user's cache, never the source tree
-    numba.config.CACHE_DIR = str(cache_dir() / "numba")
+from groundwork.jit import JIT
 
 Array = np.ndarray
 State = tuple[np.ndarray, ...]
@@ -43,15 +39,13 @@ weight, velocity, output bias, velocity."""
 Probes = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int]
 """Words, targets, group of each pattern, patterns per group, and the steps between two probes."""
 
-_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
-
-@njit(**_JIT)
+@njit(**JIT)
 def _sigmoid(x: float, slope: float) -> float:
     return 1.0 / (1.0 + math.exp(-slope * x))
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _forward(
     row: Array,
     hidden_bias: Array,
@@ -74,7 +68,7 @@ def _forward(
         output[o] = _sigmoid(output[o], slope)
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _current_row(
     weight: Array,
     velocity: Array,
@@ -92,7 +86,7 @@ def _current_row(
         row[a] = weight[word, a] - step * velocity[word, a]
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _coast(weight: Array, velocity: Array, step: float, fade: float) -> None:
     """Steps without gradient, in closed form: ``step`` is lr (m + ... + m^k), ``fade`` m^k."""
     for a in range(weight.shape[0]):
@@ -100,7 +94,7 @@ def _coast(weight: Array, velocity: Array, step: float, fade: float) -> None:
         velocity[a] *= fade
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _probe(
     net: int,
     state: State,
@@ -131,7 +125,7 @@ def _probe(
         out[g] = math.sqrt(out[g] / (counts[g] * n_out))
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def train(
     state: State,
     inputs: Array,
@@ -213,7 +207,7 @@ def train(
                 )  # fmt: skip
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def probe(
     state: State,
     clock: int,
@@ -231,7 +225,7 @@ def probe(
         _probe(n, state, clock, lr, slope, reach, words, targets, groups, counts, out[n])
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def activations(
     state: State, clock: int, lr: float, slope: float, reach: Array, words: Array, out: Array
 ) -> None:
@@ -246,7 +240,7 @@ def activations(
             _forward(row, hb[n], ow[n], ob[n], slope, hidden, out[n, m])
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def catch_up(state: State, clock: int, lr: float, decay: Array, reach: Array) -> None:
     """Bring every row of every network's hidden weights up to step ``clock``."""
     hw, hv, stamp = state[0], state[1], state[2]

@@ -35,7 +35,8 @@ import math
 import numpy as np
 from numba import njit
 
-from net.kernel import _JIT, _coast, _current_row
+from groundwork.jit import JIT
+from net.kernel import _coast, _current_row
 
 Array = np.ndarray
 State = tuple[np.ndarray, ...]
@@ -45,7 +46,7 @@ Probes = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int]
 """Words, targets, lengths, group of each pattern, number of groups, steps between probes."""
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _forward(
     net: int,
     state: State,
@@ -79,7 +80,7 @@ def _forward(
             output[t, o] = 1.0 / (1.0 + math.exp(-slope * total))
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _momentum(weight: Array, velocity: Array, grad: Array, lr: float, momentum: float) -> None:
     """v <- m v + g, w <- w - lr v, element by element (any shape, flattened)."""
     w, v, g = weight.ravel(), velocity.ravel(), grad.ravel()
@@ -89,7 +90,7 @@ def _momentum(weight: Array, velocity: Array, grad: Array, lr: float, momentum: 
         w[a] -= lr * step
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _probe(
     net: int,
     state: State,
@@ -126,7 +127,7 @@ def _probe(
         out[g] = math.sqrt(out[g] / counts[g])
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def train(
     state: State,
     inputs: Array,
@@ -207,7 +208,7 @@ def train(
                 _probe(n, state, step + 1, lr, slope, memory, reach, probes, sample)
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def probe(
     state: State,
     clock: int,
@@ -223,7 +224,7 @@ def probe(
         _probe(n, state, clock, lr, slope, memory, reach, probes, out[n])
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def outputs(
     state: State,
     clock: int,

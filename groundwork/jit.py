@@ -1,0 +1,41 @@
+"""numba, set up once for every compiled kernel of groundwork.
+
+Import this module before decorating a kernel and decorate with ``JIT``:
+
+- the compiled kernels are cached in the user's cache (``groundwork.cache``, under
+  ``numba/``), never in the source tree, unless ``NUMBA_CACHE_DIR`` says otherwise;
+- numba's array support is loaded without importing ``scipy.linalg``. Loading it (at the first
+  call of any kernel, cached or not) imports ``scipy.linalg`` only to learn whether ``np.dot``
+  of two vectors may call BLAS: 0.2-0.6 s, a fifth of ``kb train --seeds 1``. With
+  ``scipy.linalg`` hidden for that one import, numba takes its own loop for that product
+  (kernels here call no BLAS) and ``scipy.linalg`` imports as usual afterwards, for numba's
+  ``np.linalg`` functions too. Nothing is hidden if ``scipy.linalg`` is already imported.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numba
+
+from groundwork.cache import cache_dir
+
+JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+"""The options of every kernel: cached, numpy's floating-point semantics, the GIL released."""
+
+if not numba.config.CACHE_DIR:
+    numba.config.CACHE_DIR = str(cache_dir() / "numba")
+
+
+def _load_array_support() -> None:
+    if "scipy.linalg" in sys.modules or "numba.np.arraymath" in sys.modules:
+        return
+    hidden = "scipy.linalg" if "scipy" in sys.modules else "scipy"
+    sys.modules[hidden] = None  # type: ignore[assignment]  # importing it fails at once
+    try:
+        import numba.np.arraymath  # noqa: F401  (what asks for scipy.linalg)
+    finally:
+        del sys.modules[hidden]
+
+
+_load_array_support()
