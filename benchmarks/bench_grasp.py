@@ -8,14 +8,16 @@
 For every word of the paper's lexicon and every seed (the default scene, the object placed by
 the seed): the share of GRASP actions achieved (target: at least 95 %), the share of whole
 words achieved, the failure reasons counted; the real-time factor of the episodes on one core
-(simulated over wall time, planning included; target: at least 3x) and the physics-only factor
-(simulated time over the time spent in PyBullet's step). Then GRASP on a frictionless cube and
-on a 100 kg cube, which must never be achieved (target: 0 %).
+(simulated time over the CPU time of this process, planning included; target: at least 3x),
+the same over wall time (which a loaded machine inflates; on a quiet one they agree), and the
+physics-only factor (simulated time over the CPU time spent in PyBullet's step). Then GRASP
+on a frictionless cube and on a 100 kg cube, which must never be achieved (target: 0 %).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import time
 from collections import Counter
 
@@ -26,7 +28,8 @@ from sim.scene import Scene, SceneObject
 
 
 class Timed:
-    """A simulator whose world adds up the wall time of its physics steps."""
+    """A simulator whose world adds up the CPU time of its physics steps (PyBullet DIRECT
+    runs in this process, on this thread)."""
 
     def __init__(self, robot: str) -> None:
         self.simulator = Simulator(robot)
@@ -34,17 +37,18 @@ class Timed:
         step = self.simulator.world.step
 
         def timed_step() -> None:
-            started = time.perf_counter()
+            started = time.process_time()
             step()
-            self.physics += time.perf_counter() - started
+            self.physics += time.process_time() - started
 
         self.simulator.world.step = timed_step  # type: ignore[method-assign]
 
-    def run(self, plan: list[str], seed: int, scene: Scene) -> tuple[list, float, float]:
-        """The action records of ``plan``, the episode's wall and simulated seconds."""
-        started = time.perf_counter()
+    def run(self, plan: list[str], seed: int, scene: Scene) -> tuple[list, float, float, float]:
+        """The action records of ``plan``, the episode's CPU, wall and simulated seconds."""
+        cpu, wall = time.process_time(), time.perf_counter()
         episode = self.simulator.run(plan, seed, scene=scene)
-        return list(episode.actions), time.perf_counter() - started, episode.duration
+        cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
+        return list(episode.actions), cpu, wall, episode.duration
 
 
 def _rate(hits: int, total: int) -> str:
@@ -57,12 +61,13 @@ def words(robot: str, seeds: int, names: list[str] | None) -> None:
     grasps = achieved = episodes = 0
     grasped = 0
     reasons: Counter[str] = Counter()
-    wall = simulated = 0.0
+    cpu = wall = simulated = 0.0
     for word in names or base.names:
         plan = [base[p].motor for p in base.expand(word).sequence]
         for seed in range(seeds):
-            records, seconds, sim_time = timed.run(plan, seed, Scene())
-            wall += seconds
+            records, cpu_time, wall_time, sim_time = timed.run(plan, seed, Scene())
+            cpu += cpu_time
+            wall += wall_time
             simulated += sim_time
             episodes += 1
             achieved += all(r.achieved for r in records)
@@ -76,8 +81,13 @@ def words(robot: str, seeds: int, names: list[str] | None) -> None:
     print(f"{robot}, {seeds} seeds per word, {episodes} episodes")
     print(f"  GRASP achieved       {_rate(grasped, grasps)}   target >= 95 %")
     print(f"  whole word achieved  {_rate(achieved, episodes)}")
-    print(f"  real-time factor     {simulated / wall:5.2f}x   target >= 3x (one core)")
-    print(f"  physics-only factor  {simulated / timed.physics:5.2f}x")
+    print(f"  real-time factor     {simulated / cpu:5.2f}x   target >= 3x (one core, CPU time)")
+    print(
+        f"    over wall time     {simulated / wall:5.2f}x   (load average {os.getloadavg()[0]:.1f})"
+    )
+    print(
+        f"  physics-only factor  {simulated / timed.physics:5.2f}x   (CPU time in PyBullet's step)"
+    )
     for reason, count in reasons.most_common(10):
         print(f"    {count:4d}  {reason}")
 
@@ -91,7 +101,7 @@ def adversarial(robot: str, seeds: int) -> None:
         hits = 0
         examples: Counter[str] = Counter()
         for seed in range(seeds):
-            records, _, _ = timed.run(["grasp"], seed, Scene(object=spec))
+            records, *_ = timed.run(["grasp"], seed, Scene(object=spec))
             hits += records[0].achieved
             examples[records[0].reason[:90]] += 1
         print(f"  GRASP of a {label:18s} achieved {_rate(hits, seeds)}   target 0 %")

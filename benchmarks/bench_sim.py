@@ -15,8 +15,9 @@ Setup (the world, the robot and its kinematic twin, in process; the best of --re
   pays per episode after the first).
 
 Per word: the wall time of the whole ``kb run WORD`` command (a fresh process: imports,
-setup, the episode) and, in process, the episode's simulated time over its wall time (the
-real-time factor, 240 Hz physics in PyBullet DIRECT mode, planning included).
+setup, the episode) and, in process, the episode's CPU and wall time and its simulated time
+over its CPU time (the real-time factor on one core, 240 Hz physics in PyBullet DIRECT mode,
+planning included; wall time is inflated by a loaded machine, CPU time is not).
 """
 
 from __future__ import annotations
@@ -154,25 +155,27 @@ def main() -> None:
     base = kb.load()
     words = args.words.split(",") if args.words else list(base.names)
     print(f"\nrobot {args.robot}, seed {args.seed}, self-collision {args.self_collision}")
-    print(f"{'word':<8} {'kb run':>8} {'episode':>8} {'sim':>6} {'x real':>7}  ok")
-    total_sim = total_wall = 0.0
+    print(f"{'word':<8} {'kb run':>8} {'wall':>7} {'CPU':>7} {'sim':>6} {'x real':>7}  ok")
+    total_sim = total_wall = total_cpu = 0.0
     with Simulator(args.robot, self_collision=args.self_collision) as simulator:
         for word in words:
             plan = [base[p].motor for p in base.expand(word).sequence]
-            started = time.perf_counter()
-            episode = simulator.run(plan, seed=args.seed)
-            wall = time.perf_counter() - started
+            with Clock() as clock:
+                episode = simulator.run(plan, seed=args.seed)
             command = command_time(word, args.robot)
             total_sim += episode.duration
-            total_wall += wall
-            factor = episode.duration / wall if wall > 0 else float("inf")
+            total_wall += clock.wall
+            total_cpu += clock.cpu
+            factor = episode.duration / clock.cpu if clock.cpu > 0 else float("inf")
             print(
-                f"{word:<8} {command:7.2f}s {wall:7.2f}s {episode.duration:5.2f}s"
-                f" {factor:6.1f}x  {'yes' if episode.achieved else 'NO'}"
+                f"{word:<8} {command:7.2f}s {clock.wall:6.2f}s {clock.cpu:6.2f}s"
+                f" {episode.duration:5.2f}s {factor:6.1f}x  {'yes' if episode.achieved else 'NO'}"
             )
     print(
-        f"all episodes: {total_sim:.1f} s simulated in {total_wall:.1f} s"
-        f" = {total_sim / total_wall:.1f}x real time"
+        f"all episodes: {total_sim:.1f} s simulated in {total_cpu:.1f} s CPU"
+        f" = {total_sim / total_cpu:.1f}x real time on one core (target >= 3x);"
+        f" {total_wall:.1f} s wall = {total_sim / total_wall:.1f}x"
+        f" (load average {os.getloadavg()[0]:.1f})"
     )
 
 

@@ -35,7 +35,7 @@ from groundwork.cache import CACHE_VARIABLE as CACHE_VARIABLE  # the variable si
 from groundwork.cache import cache_dir
 from sim.errors import MissingPackageError, SimError
 
-PREPARATION_VERSION = 5
+PREPARATION_VERSION = 6
 """Bump when the preparation changes: cached files of other versions are then ignored."""
 
 ICUB_MODEL = "iCubGazeboV2_7"
@@ -57,6 +57,17 @@ DH_IN_PARENT = (
     (-1.5707963267948963, -0.2617993198271562, 3.141592653589793),
 )
 """iCub's palm frame ``r_hand_dh_frame`` in the ``r_hand`` link frame (xyz, rpy), from the URDF."""
+
+SEATED = {
+    "r_hip_pitch": 1.45, "r_hip_roll": 0.0, "r_hip_yaw": 0.0,
+    "r_knee": -1.45, "r_ankle_pitch": 0.0, "r_ankle_roll": 0.0,
+    "l_hip_pitch": 1.45, "l_hip_roll": 0.0, "l_hip_yaw": 0.0,
+    "l_knee": -1.45, "l_ankle_pitch": 0.0, "l_ankle_roll": 0.0,
+}  # fmt: skip
+"""rad: the legs' joints, frozen (made fixed) at this seated posture by :func:`freeze_joints`:
+iCub sits on a stool, its legs never move and touch nothing. As 12 motorised joints they were
+a quarter of the physics step (every joint's motor is a row of the constraint solver, each row
+costing in proportion to the body's degrees of freedom)."""
 
 HAND_COLOURS = {"palm": "0.9 0.9 0.9 1", "finger": "0.35 0.35 0.38 1"}
 
@@ -109,6 +120,7 @@ def prepared_icub_urdf(model: str = ICUB_MODEL, visuals: bool = True) -> Path:
         if not path.is_file():
             files.write_bytes(path, data)
     root = graft_hand(ET.fromstring(prepare_urdf(text.decode(), package_root)), hand)
+    freeze_joints(root, SEATED)
     hull_collisions(root, folder / f"hulls-{key}")
     if visuals:
         simplified_visuals(root, folder / f"visuals-{key}")
@@ -118,6 +130,56 @@ def prepared_icub_urdf(model: str = ICUB_MODEL, visuals: bool = True) -> Path:
                 link.remove(visual)
     files.write_text(target, ET.tostring(root, encoding="unicode"))
     return target
+
+
+def freeze_joints(root: ET.Element, posture: dict[str, float]) -> None:
+    """Make each joint named in ``posture`` a fixed joint at that angle (rad) in the URDF tree
+    ``root``, its child link's collision shapes dropped (a frozen part touches nothing; merged
+    into its parent by PyBullet, it would otherwise collide as part of it).
+
+    >>> urdf = '''<robot name="r"><link name="a"/><link name="b"><collision/></link>
+    ... <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
+    ... <origin xyz="0 0 1" rpy="0 0 0"/><axis xyz="0 0 1"/></joint></robot>'''
+    >>> root = ET.fromstring(urdf)
+    >>> freeze_joints(root, {"j": math.pi / 2})
+    >>> joint = root.find("joint")
+    >>> joint.get("type"), joint.find("axis"), root.find("link[@name='b']/collision")
+    ('fixed', None, None)
+    >>> [round(float(v), 6) for v in joint.find("origin").get("rpy").split()]
+    [0.0, -0.0, 1.570796]
+    """
+    links = {link.get("name"): link for link in root.findall("link")}
+    for joint in root.findall("joint"):
+        name = joint.get("name", "")
+        if name not in posture:
+            continue
+        origin = joint.find("origin")
+        if origin is None:
+            origin = ET.SubElement(joint, "origin")
+        rpy = tuple(float(v) for v in origin.get("rpy", "0 0 0").split())
+        axis_element = joint.find("axis")
+        axis = [
+            float(v)
+            for v in (
+                axis_element.get("xyz", "1 0 0") if axis_element is not None else "1 0 0"
+            ).split()
+        ]
+        rotation = _rotation(rpy) @ _axis_rotation(np.array(axis), posture[name])  # type: ignore[arg-type]
+        origin.set("rpy", " ".join(repr(float(v)) for v in _rpy(rotation)))
+        joint.set("type", "fixed")
+        for tag in ("axis", "limit", "dynamics"):
+            for element in joint.findall(tag):
+                joint.remove(element)
+        child = links[joint.find("child").get("link")]  # type: ignore[union-attr]
+        for collision in child.findall("collision"):
+            child.remove(collision)
+
+
+def _axis_rotation(axis: np.ndarray, angle: float) -> np.ndarray:
+    """The rotation by ``angle`` (rad) about unit ``axis`` (Rodrigues' formula)."""
+    x, y, z = axis / np.linalg.norm(axis)
+    cross = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    return np.eye(3) + np.sin(angle) * cross + (1.0 - np.cos(angle)) * cross @ cross
 
 
 def hull_collisions(root: ET.Element, folder: Path) -> None:

@@ -1,7 +1,8 @@
 """The iCub, seated at the table: the full-body ``iCubGazeboV2_7`` of ``icub-models``.
 
-Loaded with its fixed links merged (32 joints: legs, torso, neck, two 7-joint arms), a fixed
-base at the pelvis, legs bent as if seated on a stool and kept out of collisions. The right arm
+Loaded with its fixed links merged (20 joints: torso, neck, two 7-joint arms), a fixed base at
+the pelvis, the legs frozen bent as if seated on a stool, out of collisions
+(:data:`sim.assets.SEATED`). The right arm
 acts; inverse kinematics moves it with the torso (torso joints weighed to move little).
 
 The right hand is the fingered ``left_hand_mk3`` of ``icub-models``, mirrored and grafted
@@ -53,7 +54,6 @@ hand turned by this from a face squeezes the cube across two opposite faces."""
 # The left arm hangs at the side, 5 cm clear of the table: resting on its edge, its hand
 # chattered in stick-slip contact, and a STOP after the right arm's work found it moving.
 _HOME = {
-    "r_hip_pitch": 1.45, "l_hip_pitch": 1.45, "r_knee": -1.45, "l_knee": -1.45,
     "torso_pitch": -0.1,
     "r_shoulder_pitch": -0.4, "r_shoulder_roll": 1.0, "r_shoulder_yaw": 0.3, "r_elbow": 1.5,
     "r_wrist_prosup": 0.3, "r_wrist_pitch": 0.2, "r_wrist_yaw": -0.2,
@@ -70,7 +70,7 @@ _ARM = (
 def _torque(name: str) -> float:
     if name.startswith("r_hand_"):
         return FINGER_TORQUE
-    if "hip" in name or "knee" in name or "ankle" in name or name.startswith("torso"):
+    if name.startswith("torso"):
         return 80.0
     if "shoulder" in name or "elbow" in name:
         return 30.0
@@ -99,9 +99,6 @@ class ICub(Embodiment):
         self.grip: int | None = None
         super().__init__(world)
         self.hand = Hand(self)
-        for joint, name in zip(self.movable, self.names, strict=True):
-            if "hip" in name or "knee" in name or "ankle" in name:
-                self.client.setCollisionFilterGroupMask(self.body, int(joint), 0, 0)
 
     def _flags(self) -> int:
         flags = self.client.URDF_MERGE_FIXED_LINKS

@@ -14,7 +14,7 @@ from sim.errors import DisplayError, MissingPackageError
 TIMESTEP = 1.0 / 240.0
 """Seconds of simulated time per physics step (PyBullet's default rate, 240 Hz)."""
 
-SOLVER_ITERATIONS = 50
+SOLVER_ITERATIONS = 40
 """Iterations of PyBullet's constraint solver per step."""
 
 SUBSTEPS = 1
