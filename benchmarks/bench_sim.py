@@ -134,7 +134,10 @@ def main() -> None:
     parser.add_argument("--setup-only", action="store_true")
     args = parser.parse_args()
 
-    print(f"setup of {args.robot} (best of {args.repeat}; wall and CPU seconds):")
+    print(
+        f"setup of {args.robot} (best of {args.repeat}; wall and CPU seconds;"
+        f" load average {os.getloadavg()[0]:.1f}, which inflates wall time only):"
+    )
     rows = [("first run (empty cache)", setup_first(args.robot))]
     if args.robot == "icub":
         rows.insert(0, ("before (full meshes, twice)", setup_before(args.repeat)))
@@ -146,8 +149,11 @@ def main() -> None:
     for label, (wall, cpu) in rows:
         target = ""
         if label == "after the first run":
-            verdict = "meets" if wall <= SETUP_TARGET else "misses"
-            target = f"  target <= {SETUP_TARGET} s wall: {verdict}"
+            verdicts = [
+                f"{kind} {'meets' if value <= SETUP_TARGET else 'misses'}"
+                for kind, value in (("wall", wall), ("CPU", cpu))
+            ]
+            target = f"  target <= {SETUP_TARGET} s: {', '.join(verdicts)}"
         print(f"  {label:<28} {wall:6.3f} s wall {cpu:6.3f} s CPU{target}")
     if args.setup_only:
         return

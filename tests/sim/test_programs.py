@@ -77,7 +77,6 @@ def test_every_word_runs_for_five_seeds_on_both_robots(word, seed, robot, word_p
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=_FINGER_CHATTER + ", in ACCEPT with self-collision on")
 def test_self_collision_leaves_the_words_achievable(word_plans):
     for word in ("ACCEPT", "GIVE", "RECEIVE"):
         episode = simulate(word_plans[word], seed=0, self_collision=True)
