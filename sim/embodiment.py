@@ -72,6 +72,10 @@ class Embodiment(ABC):
     optical axis, x the image's right and y its down."""
     hand_kind: str = "gripper"
     """How the hand holds (named in every episode): by contact, or iCub's ``magnet``."""
+    seen: tuple[str, float] | None = None
+    """The object's shape and size (m) as the robot's camera measured them (PERCEIVE sets it);
+    None until it looks, and again at the start of each episode. A hand that chooses its grasp
+    by the object chooses by this when set (:mod:`sim.preshape`)."""
 
     def __init__(self, world: World) -> None:
         self.world = world
@@ -200,6 +204,16 @@ class Embodiment(ABC):
                 total += float(force[2])
         return total
 
+    def preshape_hand(self) -> list[Motion]:
+        """Motions that shape the hand for the grasp before it comes down around the object
+        (GRASP): ``open_hand`` unless the hand has its own grasps."""
+        return self.open_hand()
+
+    def grasp_hand(self) -> list[Motion]:
+        """Motions that close the hand around the object to grasp it (GRASP, once the hand is
+        down around it): ``close_hand`` unless the hand has its own grasps."""
+        return self.close_hand()
+
     def grasp_point(self) -> np.ndarray:
         """Where the object's centre goes in the tool frame (x, y) when the hand closes on it
         (between thumb and fingers); the tool frame's origin unless the hand says otherwise."""
@@ -219,6 +233,7 @@ class Embodiment(ABC):
         ``scene``'s object at ``object_start``, the robot at home, the face neutral; the
         episode then runs exactly as in a newly built world."""
         self._let_go()
+        self.seen = None
         self.world.restart(scene, object_start)
         self.targets = self.home_targets.copy()
         self.kinematics.set_object(scene)

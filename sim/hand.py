@@ -11,6 +11,7 @@ the hand did is read back from its measured joints and contacts.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -163,11 +164,13 @@ class Hand:
         """Every finger and thumb link."""
         return tuple(link for links in self.links.values() for link in links)
 
-    def targets(self, pose: str) -> np.ndarray:
-        """The joint targets of ``pose``, in the order of ``joints``."""
-        return np.array(list(POSES[pose].values()))
+    def targets(self, pose: str | Mapping[str, float]) -> np.ndarray:
+        """The joint targets of ``pose`` (a name of ``POSES``, or targets by joint as there),
+        in the order of ``joints``."""
+        targets = POSES[pose] if isinstance(pose, str) else pose
+        return np.array([targets[short] for short in POSES["open"]])
 
-    def sequence(self, pose: str, description: str) -> list[Motion]:
+    def sequence(self, pose: str | Mapping[str, float], description: str) -> list[Motion]:
         """The motion that takes the fingers to ``pose`` at ``FINGER_SPEED``."""
         current = self.body.targets[self.joints]
         path = np.array([current, self.targets(pose)])

@@ -15,7 +15,7 @@ earlier rigid-hand simulation did; every episode run so says so. The face is the
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 
@@ -23,10 +23,11 @@ from sim.assets import DH_IN_PARENT, prepared_icub_urdf
 from sim.embodiment import Embodiment
 from sim.errors import SimError
 from sim.face import Face
-from sim.hand import FINGER_TORQUE, HANDS, POSES, Hand, joint_name
+from sim.hand import FINGER_TORQUE, FINGERS, HANDS, POSES, Hand, joint_name
 from sim.kinematics import Kinematics, Pose
 from sim.motion import Instant, Motion
 from sim.physics import native_output_silenced
+from sim.preshape import grasp_for
 from sim.scene import Scene
 from sim.world import World
 
@@ -42,14 +43,6 @@ faces down."""
 
 UP = np.array([0.0, 0.0, 1.0])
 
-GRASP_POINT = (0.025, -0.005)
-"""m: where the object's centre goes in iCub's palm frame when the hand closes on it: under the
-palm, between the thumb's base and the bent fingers, toward the thumb."""
-
-OPPOSITION = np.pi / 4
-"""rad: the hand's yaw from a cube's face for a grasp. The thumb presses across the palm and
-the fingers bend toward the wrist, so thumb and fingers oppose along the palm's diagonal: the
-hand turned by this from a face squeezes the cube across two opposite faces."""
 
 # The left arm hangs at the side, 5 cm clear of the table: resting on its edge, its hand
 # chattered in stick-slip contact, and a STOP after the right arm's work found it moving.
@@ -201,7 +194,8 @@ class ICub(Embodiment):
             assert self.world.object is not None
             orientation = self.client.getBasePositionAndOrientation(self.world.object)[1]
             spin = self.client.getEulerFromQuaternion(orientation)[2]
-            faces = [spin + OPPOSITION + k * np.pi / 2 for k in range(4)]
+            yaw = grasp_for(self).cube_yaw
+            faces = [spin + yaw + k * np.pi / 2 for k in range(4)]
             # The other turns stay as fallbacks for where none of these is reachable.
             yaws = sorted(faces, key=lambda yaw: abs(_wrap(yaw - yaws[0]))) + yaws
         return [self.palm_down(yaw, tilt) for tilt in tilts for yaw in yaws]
@@ -213,16 +207,51 @@ class ICub(Embodiment):
         return np.array([0.20, -0.17, PELVIS_HEIGHT + 0.12]), self.palm_down(0.9)
 
     def open_hand(self) -> list[Motion]:
-        motions = self.hand.sequence("open", "open the hand")
+        motions = [
+            self._full_torque(),
+            *self.hand.sequence(grasp_for(self).opened, "open the hand"),
+        ]
         return [Instant("let go", self._let_go), *motions] if self.magnet else motions
 
     def close_hand(self) -> list[Motion]:
-        motions = self.hand.sequence("close", "close the hand")
+        return self._closing([("close the hand", POSES["close"])])
+
+    def preshape_hand(self) -> list[Motion]:
+        grasp = grasp_for(self)
+        motions = [
+            self._full_torque(),
+            *self.hand.sequence(grasp.preshape, f"pre-shape the hand ({grasp.name} grasp)"),
+        ]
+        return [Instant("let go", self._let_go), *motions] if self.magnet else motions
+
+    def grasp_hand(self) -> list[Motion]:
+        grasp = grasp_for(self)
+        motions = self._closing(grasp.closing)
+        if grasp.squeeze is None:
+            return motions
+        squeeze = grasp.squeeze
+        return [*motions, Instant("hold with the fingers' squeeze torque",
+                                  lambda: self._finger_torque(squeeze))]  # fmt: skip
+
+    def _full_torque(self) -> Motion:
+        return Instant("the fingers' full torque", lambda: self._finger_torque(FINGER_TORQUE))
+
+    def _finger_torque(self, torque: float) -> None:
+        """Set the torque of the fingers' motors (not the thumb's)."""
+        for i, name in enumerate(self.names):
+            if name.startswith(tuple(f"r_hand_{finger}" for finger in FINGERS)):
+                self.forces[i] = torque
+
+    def _closing(self, poses: Sequence[tuple[str, Mapping[str, float]]]) -> list[Motion]:
+        """The hand sequence through ``poses``, then (magnet) the object fixed to the palm."""
+        motions = [move for description, pose in poses
+                   for move in self.hand.sequence(pose, description)]  # fmt: skip
         if not self.magnet:
             return motions
         return [*motions, Instant("fix the object to the palm", self._fix)]
 
     def restart(self, scene: Scene, object_start: tuple[float, float] | None) -> None:
+        self.forces = self._forces()
         super().restart(scene, object_start)
         self.hand.prepare_object()
 
@@ -256,11 +285,12 @@ class ICub(Embodiment):
     def grasp_descent(self, half: float) -> tuple[float, Callable[[], bool] | None]:
         # The open hand comes down over the object, thumb and fingers beside it, until the palm
         # touches its top: its lowest point (the thumb) goes that far below the top.
+        # The wrap stops at any touch: a ball pressed down by a finger squirts away.
         reach = self.extent(self.palm_down(0.0), -UP) - PALM_SURFACE
-        return reach + 0.01, self.palm_touching
+        return reach + 0.01, self.palm_touching if grasp_for(self).palm_stop else self.touching
 
     def grasp_point(self) -> np.ndarray:
-        return np.array(GRASP_POINT)
+        return np.array(grasp_for(self).point)
 
     def palm_touching(self) -> bool:
         """Whether the palm touches the object."""

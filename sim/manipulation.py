@@ -254,7 +254,7 @@ def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
     except Unreachable as error:
         return str(error)
     # Opening only once clear of the object: opening fingers beside it would push it away.
-    failure = yield from perform([*clear, *body.open_hand()])
+    failure = yield from perform([*clear, *body.preshape_hand()])
     if failure:
         return failure
     world = body.world
@@ -286,7 +286,7 @@ def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
     if failure:
         return failure
     touched = body.touching()
-    yield from perform(body.close_hand())
+    yield from perform(body.grasp_hand())
     if not body.holding():
         never = "" if touched else " (the hand never touched it on the way down)"
         return f"the hand closed but does not hold the object: {body.hand_contacts()}{never}"

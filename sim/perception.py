@@ -36,6 +36,7 @@ from sim.outcome import Outcome, Program
 
 if TYPE_CHECKING:
     from sim.embodiment import Embodiment
+    from sim.world import World
 
 Shape = Literal["cube", "sphere", "cylinder"]
 SHAPES: tuple[Shape, ...] = ("cube", "sphere", "cylinder")
@@ -280,6 +281,8 @@ def perceive(body: Embodiment) -> Program:
         "flatness": sighting.flatness,
         "roundness": sighting.roundness,
     }
+    # The hand chooses its grasp by what the camera saw, not by what the scene says.
+    body.seen = (classify(sighting.flatness, sighting.roundness), sighting.size)
     joint = sensor_joint(body)
     body.client.enableJointForceTorqueSensor(body.body, joint, True)
     lifted = yield from grasp(body)
@@ -300,3 +303,25 @@ def perceive(body: Embodiment) -> Program:
     measured["mass"] = max(0.0, float(loaded.force[2] - empty.force[2])) / GRAVITY
     features = Features.from_measured(measured)
     return Outcome(True, f"measured {features.describe()}{note}", measured)
+
+
+def put_back(world: World, start: tuple[float, float]) -> str | None:
+    """After PERCEIVE, before the next word: if the object is no longer at rest on the table
+    (a ball rolled away from where it was set down, or off the table), the experimenter puts
+    it back at ``start``, at rest, as it was shown, and this says so; None if it stays where
+    the robot set it down."""
+    if world.object is None or world.object_at_rest_on_table():
+        return None
+    x, y, z = world.object_position()
+    where = "on the table, still moving" if world.object_on_table() else "off the table"
+    spec = world.scene.object
+    assert spec is not None
+    client: Any = world.client
+    client.resetBasePositionAndOrientation(
+        world.object, (start[0], start[1], world.scene.table.height + spec.size / 2), (0, 0, 0, 1)
+    )
+    client.resetBaseVelocity(world.object, (0, 0, 0), (0, 0, 0))
+    return (
+        f"the object was {where} at ({x:.2f}, {y:.2f}, {z:.2f}) after PERCEIVE; the experimenter"
+        f" put it back where it was shown, at ({start[0]:.2f}, {start[1]:.2f})"
+    )

@@ -2,13 +2,16 @@
 
 :class:`Simulator` loads a robot into a world once and runs any number of episodes on it,
 restoring the world between them (what a sweep such as ``kb evaluate`` needs: loading iCub is
-most of an episode's setup); :func:`simulate` runs one episode in a new simulator.
+most of an episode's setup), or continuing the world as the last one left it (``kb decide``:
+the word the robot chose runs where PERCEIVE left the robot and the object);
+:func:`simulate` runs one episode in a new simulator, or continues one.
 """
 
 from __future__ import annotations
 
 import hashlib
 from collections.abc import Callable, Sequence
+from contextlib import ExitStack
 from dataclasses import replace
 from pathlib import Path
 from types import TracebackType
@@ -95,9 +98,13 @@ class Simulator:
         observers: Sequence[Observer] = (),
         trajectory: bool = False,
         on_action: Callable[[ActionRecord], None] | None = None,
+        restart: bool = True,
     ) -> Episode:
         """Run ``plan`` with the object of ``scene`` (default: the simulator's) placed by
-        ``numpy.random.default_rng(seed)`` (``None`` draws fresh entropy).
+        ``numpy.random.default_rng(seed)`` (``None`` draws fresh entropy). Without
+        ``restart`` the episode continues the world as the last one left it (robot, object
+        and clock; ``scene`` must then be None, ``seed`` only names the episode, and
+        ``object_start`` is where the object is now).
 
         ``observers`` see the world after every physics step (cameras, recorders);
         ``trajectory`` records joints, hand and object; ``on_action`` is called with each
@@ -107,13 +114,17 @@ class Simulator:
         from sim.queue import ActionQueue
         from sim.recording import RealTime, TrajectoryRecorder
 
-        scene = scene or self.scene
-        if scene.table != self.scene.table:
-            raise UsageError(
-                "a simulator keeps the table it was built with; build another for this scene"
-            )
-        start = object_start(scene, seed)
-        self.body.restart(scene, start)
+        if restart:
+            scene = scene or self.scene
+            if scene.table != self.scene.table:
+                raise UsageError(
+                    "a simulator keeps the table it was built with; build another for this scene"
+                )
+            start = object_start(scene, seed)
+            self.body.restart(scene, start)
+        else:
+            assert scene is None, "a continued episode keeps the world's scene"
+            start = self._object_now()
         tracker = TrajectoryRecorder() if trajectory else None
         watching: list[Observer] = [*observers, *([tracker] if tracker else [])]
         if self.gui:
@@ -130,6 +141,13 @@ class Simulator:
             actions=tuple(records),
             trajectory=tracker.trajectory() if tracker is not None else None,
         )
+
+    def _object_now(self) -> tuple[float, float] | None:
+        """The object's (x, y) now, if there is one."""
+        if self.world.object is None:
+            return None
+        x, y, _ = self.world.object_position()
+        return float(x), float(y)
 
 
 def settle(world: World, body: Embodiment, setup: tuple[object, ...]) -> None:
@@ -196,6 +214,7 @@ def simulate(
     self_collision: bool = False,
     hand: str | None = None,
     on_action: Callable[[ActionRecord], None] | None = None,
+    simulator: Simulator | None = None,
 ) -> Episode:
     """Run ``plan`` on ``robot`` at the table of ``scene`` and return the episode.
 
@@ -206,7 +225,9 @@ def simulate(
     pose) at ``size`` (width, height); ``trajectory`` records joints, hand and object.
     ``hand`` is how the robot holds, when it has a choice: iCub's ``"fingers"`` (contact and
     friction, its default) or ``"magnet"`` (a touched object fixed to the palm by a
-    constraint; every episode that uses it says so).
+    constraint; every episode that uses it says so). With ``simulator`` the episode continues
+    that simulator's world as its last episode left it, without restarting it (``robot``,
+    ``scene``, ``gui``, ``self_collision`` and ``hand`` are then the simulator's).
 
     >>> episode = simulate(["smile", "stop"], seed=1)
     >>> [(action.name, action.achieved) for action in episode.actions]
@@ -217,16 +238,23 @@ def simulate(
 
     recording = frames is not None or video is not None
     recorder = FrameRecorder(camera, frames, video, size=size, force=force) if recording else None
-    with Simulator(robot, scene, gui=gui, self_collision=self_collision, hand=hand) as simulator:
+    with ExitStack() as stack:
+        if simulator is None:
+            simulator = stack.enter_context(
+                Simulator(robot, scene, gui=gui, self_collision=self_collision, hand=hand)
+            )
+            restart = True
+        else:
+            restart = False
         if recorder is None:
             return simulator.run(
                 plan, seed, stop_on_failure=stop_on_failure, trajectory=trajectory,
-                on_action=on_action,
+                on_action=on_action, restart=restart,
             )  # fmt: skip
         with recorder:
             episode = simulator.run(
                 plan, seed, stop_on_failure=stop_on_failure, observers=[recorder],
-                trajectory=trajectory, on_action=on_action,
+                trajectory=trajectory, on_action=on_action, restart=restart,
             )  # fmt: skip
         return replace(episode, files=tuple(recorder.written))
 

@@ -27,7 +27,7 @@ if TYPE_CHECKING:
     from groundwork.yamlread import Mapping
     from net.perception import Pathway
     from net.perception_checkpoint import CatalogueRef
-    from sim import Episode, Scene
+    from sim import Episode, Scene, Simulator
     from sim.perception import Features
 
 DEFAULT_THRESHOLD = 0.5
@@ -141,21 +141,48 @@ def perceive(
     video: Path | None = None,
     force: bool = False,
     hand: str | None = None,
+    simulator: Simulator | None = None,
 ) -> Perception:
     """Let ``robot`` perceive the object of ``scene`` (PERCEIVE, one episode); ``frames`` and
     ``video`` record it (an existing one is refused unless ``force``); ``hand`` is how it
-    holds, when it has a choice (iCub: ``"fingers"`` or ``"magnet"``)."""
+    holds, when it has a choice (iCub: ``"fingers"`` or ``"magnet"``). With ``simulator``
+    (built for ``robot``, ``scene`` and ``hand``) PERCEIVE runs in its world, restarted for
+    this episode, which goes on afterwards from where PERCEIVE left it."""
     import sim
     from groundwork.app.robot import check_outputs
     from sim.perception import Features
 
     check_outputs(frames, video, None, force)
-    episode = sim.simulate(["perceive"], robot=robot, seed=seed, scene=scene,
-                           frames=frames, video=video, force=force, hand=hand)  # fmt: skip
+    if simulator is None:
+        episode = sim.simulate(["perceive"], robot=robot, seed=seed, scene=scene,
+                               frames=frames, video=video, force=force, hand=hand)  # fmt: skip
+    else:
+        episode = _record(simulator, ["perceive"], seed, scene, frames, video, force)
     action = episode.actions[0]
     if not action.achieved:
         return Perception(episode, None, action.reason)
     return Perception(episode, Features.from_measured(action.measured), None)
+
+
+def _record(
+    simulator: Simulator,
+    plan: list[str],
+    seed: int | None,
+    scene: Scene,
+    frames: Path | None,
+    video: Path | None,
+    force: bool,
+) -> Episode:
+    """One episode of ``simulator`` with ``scene``'s object placed by ``seed``, recorded."""
+    from dataclasses import replace
+
+    from sim.recording import FrameRecorder
+
+    if frames is None and video is None:
+        return simulator.run(plan, seed, scene=scene)
+    with FrameRecorder(None, frames, video, force=force) as recorder:
+        episode = simulator.run(plan, seed, scene=scene, observers=[recorder])
+    return replace(episode, files=tuple(recorder.written))
 
 
 def scene_of(obj: CatalogueObject) -> Scene:
@@ -265,6 +292,9 @@ class Decision:
     trained: PerceptionRun | None
     """The pathway trained for this decision (None when it came from a checkpoint)."""
     network_seed: int
+    placed_back: str | None = None
+    """Why and where the experimenter put the object back before the word ran (it was no
+    longer at rest on the table after PERCEIVE); None: it ran where PERCEIVE set it down."""
 
     @property
     def episode(self) -> Episode | None:
@@ -303,6 +333,12 @@ def decide(
     network; ``on_training`` is told when the pathway is about to be trained (the catalogue
     and everything else checked). ``frames`` and ``video`` record both episodes: PERCEIVE's
     under a ``perceive`` name beside the word's.
+
+    Perception and the word are one continuous world: the word runs where PERCEIVE left the
+    robot and the object (set down where it was lifted), without a restart. Only if the
+    object is no longer at rest on the table then (a ball that rolled away, or off the
+    table) does the experimenter put it back where it was shown, at rest; the decision says
+    so (``placed_back``).
     """
     import kb
 
@@ -328,23 +364,32 @@ def decide(
     if checkpoint is None and on_training is not None:
         on_training(catalogue)
     trained, pathway, used_seed = _pathway(catalogue, checkpoint, network_seed, threshold)
-    perception = perceive(scene, robot, seed, *_recordings(frames, video, "perceive"), force, hand)
+    import sim
+    from groundwork.app.robot import run_word
+    from sim.perception import put_back
+
     true = _true_features(scene)
     name = obj.name if obj is not None else None
-    if perception.features is None:
-        return Decision(name, true, perception, None, threshold, None, None, trained, used_seed)
-    f = perception.features
-    likeness = float(pathway.likeness([encode(f.mass, f.size, f.colour, f.shape)])[0, 0])
-    word = accept if likeness >= threshold else reject
-    from groundwork.app.robot import run_word
-
-    where, recording = _recordings(frames, video, word)
-    run = run_word(
-        base, word, robot=robot, seed=seed, scene=scene, checkpoint=checkpoint,
-        network_seed=used_seed if checkpoint else None, frames=where, video=recording,
-        force=force, hand=hand,
-    )  # fmt: skip
-    return Decision(name, true, perception, likeness, threshold, word, run, trained, used_seed)
+    with sim.Simulator(robot, scene, hand=hand) as simulator:
+        perception = perceive(scene, robot, seed, *_recordings(frames, video, "perceive"),
+                              force, hand, simulator)  # fmt: skip
+        if perception.features is None:
+            return Decision(name, true, perception, None, threshold, None, None, trained,
+                            used_seed)  # fmt: skip
+        f = perception.features
+        likeness = float(pathway.likeness([encode(f.mass, f.size, f.colour, f.shape)])[0, 0])
+        word = accept if likeness >= threshold else reject
+        start = perception.episode.object_start
+        assert start is not None
+        placed_back = put_back(simulator.world, start)
+        where, recording = _recordings(frames, video, word)
+        run = run_word(
+            base, word, robot=robot, seed=seed, checkpoint=checkpoint,
+            network_seed=used_seed if checkpoint else None, frames=where, video=recording,
+            force=force, hand=hand, simulator=simulator,
+        )  # fmt: skip
+    return Decision(name, true, perception, likeness, threshold, word, run, trained, used_seed,
+                    placed_back)  # fmt: skip
 
 
 def _pathway(

@@ -22,7 +22,7 @@ from groundwork.errors import OutputExistsError, UsageError
 from kb.knowledge import KnowledgeBase
 
 if TYPE_CHECKING:
-    from sim import ActionRecord, Episode, Scene
+    from sim import ActionRecord, Episode, Scene, Simulator
     from sim.recording import CameraChoice
 
 
@@ -195,6 +195,7 @@ def run_word(
     self_collision: bool = False,
     hand: str | None = None,
     on_action: Callable[[ActionRecord], None] | None = None,
+    simulator: Simulator | None = None,
 ) -> RunResult:
     """Run ``word`` (its expansion, or what the network of ``checkpoint`` generates) on
     ``robot`` with the object placed by ``seed``, and check every outcome.
@@ -203,7 +204,8 @@ def run_word(
     whole; one that exists is refused unless ``force`` (an empty frames directory counts as
     new). ``on_action`` gets each action's record as soon as it is over. ``hand`` is how
     iCub holds (``"fingers"``, its default, or ``"magnet"``: a constraint, named in the
-    episode); None leaves each robot its own hand.
+    episode); None leaves each robot its own hand. With ``simulator`` the word runs on in
+    that simulator's world as it is (``sim.simulate``'s ``simulator``).
     """
     import sim
 
@@ -227,6 +229,7 @@ def run_word(
         self_collision=self_collision,
         hand=hand,
         on_action=on_action,
+        simulator=simulator,
     )
     wall = time.perf_counter() - started
     files = episode.files

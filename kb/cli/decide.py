@@ -153,6 +153,7 @@ def as_json(result: Decision) -> dict[str, object]:
         "threshold": result.threshold,
         "decision": result.decision,
         "episode": result.run.as_json() if result.run else None,
+        "placed_back": result.placed_back,
         "perception": {
             "achieved": features is not None,
             "reason": result.perception.failure or result.perception.episode.actions[0].reason,
@@ -180,7 +181,9 @@ def _print(result: Decision) -> None:
     click.echo(
         f"likeness {result.likeness:.2f} {side} threshold {result.threshold:.2f}: {result.decision}"
     )
-    click.echo(f"{result.decision}: {' '.join(plan)}")
+    if result.placed_back:
+        click.echo(f"  ({result.placed_back})")
+    click.echo(f"{result.decision}: {' '.join(plan)} (continuing the world PERCEIVE left)")
     width = max((len(word) for word in plan), default=0)
     for action, word in zip(episode.actions, plan, strict=True):
         mark = "ok  " if action.achieved else ("skip" if not action.ran else "FAIL")

@@ -32,7 +32,7 @@ def test_the_json_holds_perceived_true_likeness_decision_and_the_episode_kb_run_
                                  "--format", "json"])  # fmt: skip
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
-    assert {"perceived", "true", "likeness", "decision", "episode"} <= set(data)
+    assert {"perceived", "true", "likeness", "decision", "episode", "placed_back"} <= set(data)
     assert data["true"] == {"mass": 0.2, "size": 0.043, "colour": [0.86, 0.08, 0.05],
                             "shape": "sphere"}  # fmt: skip
     assert data["perceived"]["shape"] == "sphere"
@@ -45,6 +45,17 @@ def test_the_json_holds_perceived_true_likeness_decision_and_the_episode_kb_run_
     assert episode["word"] == "ACCEPT" and episode["plan"] == expected["plan"]
     assert [a["word"] for a in episode["actions"]] == expected["plan"]
     assert "training the perceptual pathway" in result.stderr
+
+
+def test_the_chosen_word_runs_on_in_the_world_perceive_left():
+    result = decide(object_name="HEAVY_BLUE_BLOCK", robot="panda", seed=0)
+    perceived = result.perception.episode
+    assert result.decision == "REJECT" and result.achieved
+    assert result.placed_back is None  # a block set down stays where it was set down
+    # No restart: the clock goes on from PERCEIVE's end, and the word starts with the object
+    # where PERCEIVE set it down, not where the seed placed it.
+    assert result.episode.actions[0].start >= perceived.actions[-1].end > 0
+    assert result.episode.object_start != perceived.object_start
 
 
 def test_an_unknown_object_is_a_usage_error_before_any_training(runner):

@@ -28,18 +28,30 @@ def test_the_panda_measures_catalogue_objects_within_bounds(name):
     check_within_bounds(name, "panda")
 
 
-_FINGERS = pytest.mark.xfail(
-    strict=True,
-    reason="iCub's finger grasp (issue 12) squeezes a 4.3 cm ball out as the fingers close",
-)
-
-
-@pytest.mark.parametrize(
-    "name",
-    [pytest.param("RED_BALL", marks=_FINGERS), "LIGHT_GREEN_CAN"],
-)
+@pytest.mark.parametrize("name", ["RED_BALL", "LIGHT_GREEN_CAN"])
 def test_icub_measures_catalogue_objects_within_bounds(name):
     check_within_bounds(name, "icub")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "name",
+    # the smallest ball (wrap grasp), the biggest (power grasp), a small cube (wrapped square
+    # on), a can and a large cube (the diagonal grasp), the heaviest ball
+    ["SMALL_BROWN_BALL", "WHITE_BALL_2", "PURPLE_BLOCK_2", "HEAVY_BROWN_CAN", "BIG_TEAL_BLOCK",
+     "HEAVY_RED_BALL"],
+)  # fmt: skip
+def test_icub_fingers_weigh_spheres_cylinders_and_cubes_small_and_large(name):
+    check_within_bounds(name, "icub")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("friction", "mass"), [(0.0, 0.2), (0.8, 100.0)])
+def test_icub_fingers_cannot_weigh_a_frictionless_or_a_100_kg_ball(friction, mass):
+    ball = Scene(object=SceneObject(shape="sphere", size=0.05, mass=mass, friction=friction))
+    perception = perceive(ball, robot="icub", seed=0)
+    assert perception.features is None
+    assert "cannot lift the object to weigh it" in perception.failure
 
 
 def test_the_outcome_says_what_was_measured():

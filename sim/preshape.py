@@ -1,0 +1,160 @@
+"""How iCub's fingered hand takes hold of an object: a grasp chosen from the object's shape and
+size, as iCub's actionPrimitives picks a hand sequence for what it is to grasp.
+
+The hand (:mod:`sim.hand`) closes its fingers toward the wrist and its thumb across the palm:
+thumb and fingers meet at right angles, not head on. Two grasps use that:
+
+- **diagonal** (cubes and cylinders larger than ``SMALL``): the open hand comes down until the
+  palm touches the object's top and everything closes at once. A cube is turned by
+  ``OPPOSITION`` from the hand, so that thumb and fingers press on two opposite faces; a
+  cylinder's flat base keeps it standing while the fingers push it onto the thumb.
+- **wrap** (every sphere, and any object of ``SMALL`` or less): the hand comes down with its
+  thumb already under the palm as a wall (``THUMB_WALL``), the object's near side just clear
+  of it, until any part of the hand touches the object; the fingers bend their tips down
+  beyond the object (``HOOK``: a finger curling whole from straight would hit the table
+  first), then curl and push the object onto the thumb: thumb and fingers on opposite sides
+  of it (a ball's contact normals run through its centre, so only such a grip holds it). A
+  cube faces the hand square (thumb and fingers on two opposite faces).
+- **power** (a ball too big to hook beyond, over ``HOOK_REACH``): the open hand comes down
+  until it touches the ball, the thumb swings under the palm, and the fingers curl whole
+  around the ball's far side, pushing it onto the thumb.
+
+Letting go of a wrapped object, only the fingers open: the thumb stays under
+the palm until the hand is shaped for the next grasp (swung out fast beside a ball resting on
+the table, it would flick the ball off the table).
+
+Both hold by friction alone, each finger motor at its bounded torque
+(:data:`sim.hand.FINGER_TORQUE`): a frictionless or a too heavy object slips out as the hand
+lifts, and GRASP says so.
+
+What the grasp is chosen from is the object as the robot knows it: what its camera measured
+when PERCEIVE looked (:attr:`sim.embodiment.Embodiment.seen`), otherwise the scene's object
+(the programs of a word are told the scene, as before).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from sim.hand import FINGERS, POSES
+
+if TYPE_CHECKING:
+    from sim.embodiment import Embodiment
+
+SMALL = 0.045
+"""m: a cube or cylinder this size or less is wrapped like a ball (the diagonal grasp's fingers
+close past it)."""
+
+OPPOSITION = np.pi / 4
+"""rad: the diagonal grasp turns the hand by this from a cube's face. The thumb presses across
+the palm and the fingers bend toward the wrist, so thumb and fingers oppose along the palm's
+diagonal: the hand turned by this from a face squeezes the cube across two opposite faces."""
+
+DIAGONAL_POINT = (0.025, -0.005)
+"""m: where the object's centre goes in the palm frame for the diagonal grasp: under the palm,
+between the thumb's base and the bent fingers, toward the thumb."""
+
+THUMB_WALL: Mapping[str, float] = {
+    "metacarpus": 1.2, "thumb_rotation": 0.0, "thumb_proximal": 1.3, "thumb_distal": 0.8,
+}  # fmt: skip
+"""The thumb's joints (rad) as a wall under the palm: its tip about 1.4 cm along the palm
+frame's x from the origin and 2.5 cm below the palm."""
+
+HOOK = 0.2
+"""rad: the fingers' proximal flexion while their distal joints bend (the hook): the finger
+tips come down beyond the object, clear of the table, before the fingers curl it in."""
+
+WRAP_X = 0.03
+"""m: the palm frame's x of the wrapped object's centre, less its radius: its near side clear
+of the thumb wall as the hand comes down."""
+
+WRAP_Y = -0.02
+"""m: the palm frame's y of the wrapped object's centre: in line with the thumb wall, under the
+index and middle fingers."""
+
+HOOK_REACH = 0.058
+"""m: the palm frame's x of the hooked finger tips; an object whose centre would go further out
+is too big to hook beyond, and the hand takes it by the power grasp."""
+
+SQUEEZE = 0.3
+"""N·m: the fingers' torque once they have curled around a wrapped or power-grasped object, half
+the thumb's: pressed by the full torque of three fingers, the thumb wall's motors are at their
+limit, and their position servos slip and catch at up to 5 rad/s (the object held, but
+trembling in the hand and on the force sensor)."""
+
+POWER_POINT = (0.036, -0.02)
+"""m: where the centre of an object taken by the power grasp goes in the palm frame."""
+
+
+@dataclass(frozen=True)
+class Grasp:
+    """One way of taking hold: its name, the hand's pose as it comes down (the pre-shape) and
+    when it lets go (``opened``), where the object's centre goes in the palm frame, the hand's
+    yaw from a cube's face, whether the descent stops at the palm's touch (else at any touch),
+    the hand sequence that closes it ((description, pose) in turn), and the fingers' torque once
+    closed."""
+
+    name: str
+    preshape: Mapping[str, float]
+    opened: Mapping[str, float]
+    point: tuple[float, float]
+    cube_yaw: float
+    palm_stop: bool
+    closing: tuple[tuple[str, Mapping[str, float]], ...]
+    squeeze: float | None = None
+    """N·m the fingers (not the thumb) hold with once closed; None: their full torque."""
+
+
+def known_object(body: Embodiment) -> tuple[str, float] | None:
+    """The object's shape and size as the robot knows them: as its camera measured them, if it
+    looked, otherwise as the scene gives them; None without an object."""
+    if body.seen is not None:
+        return body.seen
+    spec = body.world.scene.object
+    return (spec.shape, spec.size) if spec is not None else None
+
+
+def choose(shape: str, size: float) -> Grasp:
+    """The grasp for an object of ``shape`` and ``size`` (m).
+
+    >>> objects = [("cube", 0.05), ("cube", 0.04), ("sphere", 0.05), ("sphere", 0.068)]
+    >>> [choose(shape, size).name for shape, size in objects]
+    ['diagonal', 'wrap', 'wrap', 'power']
+    """
+    if shape != "sphere" and size > SMALL:
+        return Grasp("diagonal", POSES["open"], POSES["open"], DIAGONAL_POINT, OPPOSITION, True,
+                     (("close the hand", POSES["close"]),))  # fmt: skip
+    wall = {**POSES["open"], **THUMB_WALL}
+    flexed = {**POSES["close"], **THUMB_WALL}
+    if WRAP_X + size / 2 > HOOK_REACH:
+        return Grasp(
+            "power",
+            POSES["open"],
+            POSES["open"],
+            POWER_POINT,
+            0.0,
+            False,
+            (("set the thumb under the palm", wall), ("curl the fingers around it", flexed)),
+            SQUEEZE,
+        )
+    hook = {**flexed, **{f"{finger}_proximal": HOOK for finger in FINGERS}}
+    return Grasp(
+        "wrap",
+        wall,
+        wall,
+        (WRAP_X + size / 2, WRAP_Y),
+        0.0,
+        False,
+        (("hook the fingers beyond the object", hook), ("curl the fingers around it", flexed)),
+        SQUEEZE,
+    )
+
+
+def grasp_for(body: Embodiment) -> Grasp:
+    """The grasp for the object in front of ``body`` (the diagonal grasp without one)."""
+    known = known_object(body)
+    return choose(*known) if known is not None else choose("cube", 1.0)
