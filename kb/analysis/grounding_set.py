@@ -3,10 +3,14 @@ definition, that is a feedback vertex set of the dictionary graph, as small as c
 a proven lower bound.
 
 1. The graph shrinks by the reduction rules (``kb.analysis.reduction``); each keeps a minimum.
+   What is left falls apart into strongly connected components (no cycle runs between two),
+   and each is solved on its own: steps 2, 3 and 5 run per component, and the bound is the sum
+   of theirs. A component of at most ``SMALL_COMPONENT`` words is solved to optimality.
 2. A **greedy** set on what is left: ground the word on the most definer x defined pairs
    (weighted by the two-word cycles it is on), shrink again, repeat.
 3. **Simulated annealing** over topological orderings from the greedy set
-   (``kb.analysis.local_search``), for a fixed number of moves from a seed.
+   (``kb.analysis.local_search``), for a fixed number of moves in stages from a seed, the set
+   made minimal after each stage.
 4. **Exact redundancy removal** on the whole graph: a word leaves the set when it lies on no
    cycle of the graph without the rest of the set (``kb.analysis.ordering``).
 5. The **lower bound**: integer programs over lazily added cycles (``kb.analysis.lower_bound``),
@@ -42,11 +46,12 @@ class Budget:
 
     moves: int = 40_000_000
     """Simulated annealing moves, at most."""
-    moves_per_word: int = 4_000
+    moves_per_word: int = 3_000
     """... and at most this many per word left by the reduction rules (small graphs settle
     sooner)."""
     temperatures: int = 200
-    """Temperature steps the moves are spread over."""
+    """Stages the moves are spread over, one temperature each, the set made minimal after
+    each."""
     seed: int = 0
     rounds: int = 2
     """Integer programs solved for the lower bound (each adds the cycles the last one left)."""
@@ -89,6 +94,10 @@ class GroundingSet:
     """Size after simulated annealing (rules included)."""
     redundant: int
     """Words the exact redundancy removal gave back their definition."""
+    components: int
+    """Strongly connected components left by the reduction rules, each solved on its own."""
+    solved_exactly: int
+    """Of them, those whose set is proven minimum."""
     rounds: int
     """Integer programs solved for the bound."""
     cycles: int
@@ -138,32 +147,17 @@ def grounding_set_of(
     start = time.monotonic()
     if exact and budget == DEFAULT_BUDGET:
         budget = Budget.exact()
+    deadline = None if budget.time_limit is None else start + budget.time_limit
     pairs = np.fromiter((v for edge in edges for v in edge), dtype=np.int64).reshape(-1, 2)
     full = ShrinkingGraph(len(names), map(tuple, pairs.tolist()))
     reduced = full.copy()
     taken = reduced.reduce_fully()
-    reduced_words, reduced_edges = len(reduced), reduced.edges()
-    chosen, greedy, annealed = list(taken), len(taken), len(taken)
-    search = BoundSearch()
-    if reduced.succ:
-        nodes = sorted(reduced.succ)
-        local = {v: i for i, v in enumerate(nodes)}
-        graph = Csr.of(len(nodes), np.array(
-            [(local[u], local[w]) for u in nodes for w in reduced.succ[u]], dtype=np.int64
-        ))  # fmt: skip
-        first = _greedy(reduced)
-        greedy += len(first)
-        mask = np.zeros(len(nodes), dtype=bool)
-        mask[[local[v] for v in first]] = True
-        moves = min(budget.moves, budget.moves_per_word * len(nodes))
-        if moves > 0:
-            mask = anneal(graph, mask, moves=moves, seed=budget.seed,
-                          moves_per_temperature=moves // max(budget.temperatures, 1))  # fmt: skip
-        annealed += int(mask.sum())
-        search = _bound(graph, mask, budget, start)
-        if search.best is not None:
-            mask = search.best
-        chosen += [nodes[i] for i in np.flatnonzero(mask)]
+    reduced_words = len(reduced)
+    chosen = list(taken)
+    parts = [_solve(reduced, nodes, budget, reduced_words, deadline)
+             for nodes in _components(reduced)]  # fmt: skip
+    for part in parts:
+        chosen += part.words
     whole = Csr.of(len(names), pairs)
     grounded = np.zeros(len(names), dtype=bool)
     grounded[chosen] = True
@@ -172,38 +166,95 @@ def grounding_set_of(
     before = int(grounded.sum())
     grounded = drop_redundant(whole, grounded, np.array(chosen[::-1], dtype=np.int64))
     words = tuple(names[i] for i in np.flatnonzero(grounded))
-    lower = len(taken) + search.lower_bound
+    lower = len(taken) + sum(part.search.lower_bound for part in parts)
     method: Method = "heuristic"
-    if not reduced.succ:
+    if not parts:
         method = "reduction"
-    elif search.proven:
+    elif all(part.search.proven for part in parts):
         method = "exact"
+    rounds = max((len(part.search.bounds) for part in parts), default=0)
     return GroundingSet(
         words=words,
         lower_bound=min(lower, len(words)) if method != "heuristic" else lower,
         method=method,
         reduced_words=reduced_words,
-        reduced_edges=reduced_edges,
+        reduced_edges=reduced.edges(),
         taken_by_rules=len(taken),
-        greedy=greedy,
-        annealed=annealed,
+        greedy=len(taken) + sum(part.greedy for part in parts),
+        annealed=len(taken) + sum(part.annealed for part in parts),
         redundant=before - len(words),
-        rounds=search.integer_rounds,
-        cycles=search.cycles,
-        bounds=tuple(len(taken) + b for b in search.bounds),
-        hit_time_limit=search.hit_time_limit,
+        components=len(parts),
+        solved_exactly=sum(part.search.proven for part in parts),
+        rounds=sum(part.search.integer_rounds for part in parts),
+        cycles=sum(part.search.cycles for part in parts),
+        bounds=tuple(
+            len(taken) + sum(_at(part.search.bounds, k) for part in parts) for k in range(rounds)
+        ),
+        hit_time_limit=any(part.search.hit_time_limit for part in parts),
         budget=budget,
         seconds=time.monotonic() - start,
     )
 
 
-def _bound(graph: Csr, best: np.ndarray, budget: Budget, start: float) -> BoundSearch:
-    if budget.rounds == 0:
-        return BoundSearch()
-    deadline = None if budget.time_limit is None else start + budget.time_limit
-    programs = CyclePrograms(graph, deadline=deadline)
-    programs.integer_rounds(budget.rounds, budget.nodes, budget.gap, best)
-    return programs.search
+SMALL_COMPONENT = 64
+"""Strongly connected components of at most this many words are solved to optimality (unless
+the budget has no rounds for the bound)."""
+
+
+@dataclass
+class _Part:
+    """The set found in one strongly connected component, and its bound."""
+
+    words: list[int]
+    greedy: int
+    annealed: int
+    search: BoundSearch
+
+
+def _components(graph: ShrinkingGraph) -> list[list[int]]:
+    """The strongly connected components of ``graph`` (no edge joins two after the rules), each
+    in node order, in the order of their first nodes."""
+    labels = graph.component_labels()
+    groups: dict[int, list[int]] = {}
+    for v in sorted(graph.succ):
+        groups.setdefault(labels[v], []).append(v)
+    return list(groups.values())
+
+
+def _solve(
+    reduced: ShrinkingGraph,
+    nodes: list[int],
+    budget: Budget,
+    total: int,
+    deadline: float | None,
+) -> _Part:
+    """Greedy, annealing and the bound on the component ``nodes`` of ``reduced`` (of ``total``
+    words, which share the budget's moves); a small component is solved to optimality."""
+    local = {v: i for i, v in enumerate(nodes)}
+    pairs = [(local[u], local[w]) for u in nodes for w in reduced.succ[u] if w in local]
+    graph = Csr.of(len(nodes), np.array(pairs, dtype=np.int64))
+    first = _greedy(ShrinkingGraph(len(nodes), pairs))
+    mask = np.zeros(len(nodes), dtype=bool)
+    mask[first] = True
+    moves = min(budget.moves * len(nodes) // total, budget.moves_per_word * len(nodes))
+    if moves > 0:
+        mask = anneal(graph, mask, moves=moves, seed=budget.seed, stages=budget.temperatures)
+    annealed = int(mask.sum())
+    search = BoundSearch()
+    if budget.rounds > 0:
+        if len(nodes) <= SMALL_COMPONENT:
+            budget = Budget.exact(time_limit=None)
+        programs = CyclePrograms(graph, deadline=deadline)
+        programs.integer_rounds(budget.rounds, budget.nodes, budget.gap, mask)
+        search = programs.search
+        if search.best is not None:
+            mask = search.best
+    return _Part([nodes[i] for i in np.flatnonzero(mask)], len(first), annealed, search)
+
+
+def _at(bounds: Sequence[int], k: int) -> int:
+    """The bound after round ``k`` (the last one once the rounds ended)."""
+    return bounds[min(k, len(bounds) - 1)] if bounds else 0
 
 
 def _score(graph: ShrinkingGraph, v: int) -> int:

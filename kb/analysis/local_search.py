@@ -7,11 +7,19 @@ the sequence either just before the first word it defines (then its definers tha
 conflict) or just after its last definer (then the words it defines that come earlier conflict);
 the conflicting words leave the sequence and are grounded instead. A move's cost is the number of
 conflicts minus one: moves of cost 0 are one-for-one swaps, of cost 1 two-for-one swaps the other
-way. Moves that lower the cost are always taken, others with probability ``exp(-cost / T)``; the
-temperature falls by ``COOLING`` every ``moves_per_temperature`` moves.
+way. Moves that lower the cost are always taken, others with probability ``exp(-cost / T)``.
+Positions are kept as labels (floats, spaced apart and split in the middle), so a move costs
+O(degree of v).
 
-The budget is a number of moves, never a time, and the random numbers come from a seed, so the
-same graph, seed and budget give the same set on every machine.
+The moves run in **stages** at falling temperatures (Galinier's schedule: ``T0 = 0.6``, times
+``0.99`` a stage). Between stages the **exact redundancy removal** (``kb.analysis.ordering``)
+gives back every grounded word that lies on no cycle of the rest, and the next stage starts from
+a fresh topological order of the words left: the two extreme positions a move tries miss words
+that fit only after a reordering (on WordNet this removal takes 40 to 170 words out of a stage's
+set at the start, so doing it between stages, not only at the end, gives a smaller set).
+
+The budget is a number of moves and stages, never a time, and the random numbers come from a
+seed, so the same graph, seed and budget give the same set on every machine.
 """
 
 from __future__ import annotations
@@ -19,12 +27,13 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from kb.analysis.ordering import Csr, topological_order
+from kb.analysis.ordering import Csr, drop_redundant, topological_order
 
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
-INITIAL_TEMPERATURE = 1.5
+INITIAL_TEMPERATURE = 0.6
 COOLING = 0.99
+"""The temperature of each stage is the last one's times this."""
 SPACING = 2.0**20
 """Gap between the position labels of neighbouring words after a relabelling."""
 
@@ -35,25 +44,30 @@ def anneal(
     *,
     moves: int,
     seed: int,
-    moves_per_temperature: int,
+    stages: int,
     temperature: float = INITIAL_TEMPERATURE,
 ) -> np.ndarray:
-    """A grounding set of ``graph`` no larger than ``grounded`` (which must break every cycle),
-    after ``moves`` moves of simulated annealing; a boolean mask."""
-    order = topological_order(graph, grounded)
-    if order is None:
+    """The smallest grounding set of ``graph`` met in ``moves`` moves of simulated annealing
+    spread over ``stages`` stages, starting from ``grounded`` (which must break every cycle); a
+    boolean mask, minimal (no word of it lies on no cycle of the rest), never larger than
+    ``grounded`` made minimal."""
+    if topological_order(graph, grounded) is None:
         raise ValueError("the starting set leaves a cycle")
-    return _anneal(
-        graph.out_start,
-        graph.out_nodes,
-        graph.in_start,
-        graph.in_nodes,
-        order,
-        np.int64(moves),
-        np.int64(max(moves_per_temperature, 1)),
-        np.int64(seed),
-        float(temperature),
-    )
+    random = np.random.default_rng(seed)
+    best = drop_redundant(graph, grounded, random.permutation(np.flatnonzero(grounded)))
+    state = best
+    stages = max(min(stages, moves), 1)
+    for stage in range(stages):
+        order = topological_order(graph, state)
+        assert order is not None  # every stage ends with a grounding set
+        state = _anneal(graph.out_start, graph.out_nodes, graph.in_start, graph.in_nodes,
+                        order, np.int64(moves // stages + (stage < moves % stages)),
+                        np.int64(random.integers(2**31)),
+                        float(temperature * COOLING**stage))  # fmt: skip
+        state = drop_redundant(graph, state, random.permutation(np.flatnonzero(state)))
+        if state.sum() < best.sum():
+            best = state
+    return best
 
 
 @njit(**_JIT)
@@ -74,10 +88,10 @@ def _anneal(
     in_nodes: np.ndarray,
     order: np.ndarray,
     moves: int,
-    per_temperature: int,
     seed: int,
     temperature: float,
 ) -> np.ndarray:
+    """``moves`` moves at ``temperature`` from ``order``; the grounded words at the end."""
     np.random.seed(seed)
     n = len(out_start) - 1
     head, tail = n, n + 1  # sentinels around the sequence
@@ -103,14 +117,10 @@ def _anneal(
             outside[count] = v
             where[v] = count
             count += 1
-    best = placed.copy()
-    best_count = count
     conflicts = np.empty(n, dtype=np.int64)
-    for move in range(moves):
+    for _ in range(moves):
         if count == 0:
             break
-        if move > 0 and move % per_temperature == 0:
-            temperature *= COOLING
         v = outside[np.random.randint(count)]
         # Just before the first word v defines: its definers placed at or after it conflict.
         first = tail
@@ -183,7 +193,4 @@ def _anneal(
             outside[count] = u
             where[u] = count
             count += 1
-        if count < best_count:
-            best_count = count
-            best[:] = placed
-    return ~best
+    return ~placed

@@ -179,6 +179,8 @@ def dictionary_json(analysis: DictionaryAnalysis) -> dict[str, object]:
             greedy=grounding.greedy,
             annealed=grounding.annealed,
             redundant=grounding.redundant,
+            reduced_components=grounding.components,
+            components_solved_exactly=grounding.solved_exactly,
             rounds=grounding.rounds,
             bounds=list(grounding.bounds),
             cycles=grounding.cycles,
