@@ -40,20 +40,28 @@ class Networks(Batch):
         if not config.bias:  # drawn all the same, so the weights do not depend on the option
             hidden_bias[:] = 0.0
             output_bias[:] = 0.0
+        self._lanes = min(kernel.LANES, n)
+        """Networks a block: a batch smaller than ``kernel.LANES`` computes no padding."""
+        weights = [
+            blocked(w, self._lanes)
+            for w in (hidden_weight, hidden_bias, output_weight, output_bias)
+        ]
         self.state: kernel.State = (
-            hidden_weight,
-            np.zeros_like(hidden_weight),
-            np.zeros((n, n_inputs), dtype=np.int64),
-            hidden_bias,
-            np.zeros_like(hidden_bias),
-            output_weight,
-            np.zeros_like(output_weight),
-            output_bias,
-            np.zeros_like(output_bias),
+            weights[0],
+            np.zeros_like(weights[0]),
+            np.zeros(weights[0].shape[:2] + weights[0].shape[3:], dtype=np.int64),
+            weights[1],
+            np.zeros_like(weights[1]),
+            weights[2],
+            np.zeros_like(weights[2]),
+            weights[3],
+            np.zeros_like(weights[3]),
         )
         self.clock = 0
         """Steps taken since the momentum last started from rest."""
         self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
+        self._blocked: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        """Targets in the kernel's layout, by the ``id`` of the array they were made from."""
 
     def restart(self) -> None:
         """Let the momentum start from rest, as at the beginning of a level."""
@@ -62,6 +70,7 @@ class Networks(Batch):
             velocity[:] = 0.0
         self.state[2][:] = 0
         self.clock = 0
+        self._blocked.clear()
 
     def train(
         self,
@@ -78,12 +87,12 @@ class Networks(Batch):
             probed = _NO_PROBES
             curves = np.empty((len(self), 0, 1))
         else:
-            probed = _kernel_probes(probes)
+            probed = self._kernel_probes(probes)
         cfg = self.config
         kernel.train(
             self.state,
             np.ascontiguousarray(patterns.inputs, dtype=np.int64),
-            np.ascontiguousarray(patterns.targets, dtype=np.float64),
+            self._kernel_targets(patterns.targets),
             np.ascontiguousarray(order, dtype=np.int64),
             self.clock,
             cfg.learning_rate,
@@ -97,8 +106,8 @@ class Networks(Batch):
         self.clock += steps
 
     def probe(self, probes: Probes) -> np.ndarray:
-        words, targets, groups, counts, _ = _kernel_probes(probes)
-        out = np.empty((len(self), len(counts)))
+        words, targets, groups, counts, _ = self._kernel_probes(probes)
+        out = np.empty((len(self.state[0]), len(counts), self._lanes))
         kernel.probe(
             self.state,
             self.clock,
@@ -111,18 +120,19 @@ class Networks(Batch):
             counts,
             out,
         )
-        return out
+        return unblocked(out, len(self))
 
     def activations(self, words: np.ndarray) -> np.ndarray:
         """Every network's outputs for the localist inputs ``words``, learning off:
         shape (networks, words, outputs)."""
         words = np.ascontiguousarray(words, dtype=np.int64)
-        out = np.empty((len(self), len(words), self.state[5].shape[2]))
+        blocks, n_outputs = len(self.state[0]), self.state[5].shape[2]
+        out = np.empty((blocks, len(words), n_outputs, self._lanes))
         cfg = self.config
         kernel.activations(
             self.state, self.clock, cfg.learning_rate, cfg.slope, self._reach, words, out
         )
-        return out
+        return unblocked(out, len(self))
 
     def outputs(self, units: np.ndarray) -> np.ndarray:
         return self.activations(units)
@@ -133,15 +143,10 @@ class Networks(Batch):
 
     def weights(self) -> dict[str, np.ndarray]:
         """The current weights in torch's layout (``GroundedNet``'s state dict), one per seed."""
-        # The closed form the kernel applies, rounded the same way (``_current_row``).
+        # The closed form the kernel applies, rounded the same way (``_current_rows``).
         step = self.config.learning_rate * self._reach[self.clock - self.state[2]]
-        hidden = self.state[0] - step[..., None] * self.state[1]
-        return {
-            "hidden.weight": hidden.transpose(0, 2, 1).copy(),
-            "hidden.bias": self.state[3].copy(),
-            "output.weight": self.state[5].transpose(0, 2, 1).copy(),
-            "output.bias": self.state[7].copy(),
-        }
+        hidden = self.state[0] - step[:, :, None] * self.state[1]
+        return self._torch_layout(hidden, self.state[3], self.state[5], self.state[7])
 
     def hidden_codes(self) -> np.ndarray:
         """Every network's hidden activations for every input word, shape (networks, words,
@@ -152,13 +157,35 @@ class Networks(Batch):
 
     def velocities(self) -> dict[str, np.ndarray]:
         """The current momentum buffers, laid out as ``weights``."""
-        hidden = self._decay[self.clock - self.state[2]][..., None] * self.state[1]
+        hidden = self._decay[self.clock - self.state[2]][:, :, None] * self.state[1]
+        return self._torch_layout(hidden, self.state[4], self.state[6], self.state[8])
+
+    def _torch_layout(self, *arrays: np.ndarray) -> dict[str, np.ndarray]:
+        hidden, hidden_bias, output, output_bias = (unblocked(a, len(self)) for a in arrays)
         return {
             "hidden.weight": hidden.transpose(0, 2, 1).copy(),
-            "hidden.bias": self.state[4].copy(),
-            "output.weight": self.state[6].transpose(0, 2, 1).copy(),
-            "output.bias": self.state[8].copy(),
+            "hidden.bias": hidden_bias,
+            "output.weight": output.transpose(0, 2, 1).copy(),
+            "output.bias": output_bias,
         }
+
+    def _kernel_targets(self, targets: np.ndarray) -> np.ndarray:
+        """``targets`` (networks, patterns, outputs) in the kernel's layout, made once."""
+        made = self._blocked.get(id(targets))
+        if made is None or made[0] is not targets:
+            made = (targets, blocked(np.asarray(targets, dtype=np.float64), self._lanes))
+            self._blocked[id(targets)] = made
+        return made[1]
+
+    def _kernel_probes(self, probes: Probes) -> kernel.Probes:
+        counts = np.bincount(probes.groups, minlength=probes.n_groups).astype(np.float64)
+        return (
+            np.ascontiguousarray(probes.patterns.inputs, dtype=np.int64),
+            self._kernel_targets(probes.patterns.targets),
+            np.ascontiguousarray(probes.groups, dtype=np.int64),
+            counts,
+            probes.every,
+        )
 
     @property
     def _tables(self) -> tuple[np.ndarray, np.ndarray]:
@@ -167,7 +194,7 @@ class Networks(Batch):
 
 _NO_PROBES: kernel.Probes = (
     np.zeros(0, dtype=np.int64),
-    np.zeros((0, 0, 0)),
+    np.zeros((0, 0, 0, 1)),
     np.zeros(0, dtype=np.int64),
     np.ones(0),
     1 << 62,
@@ -189,12 +216,24 @@ def active_in_order(outputs: np.ndarray, threshold: float = ACTIVE_THRESHOLD) ->
     return np.where(ordered == n_units, END, ordered)
 
 
-def _kernel_probes(probes: Probes) -> kernel.Probes:
-    counts = np.bincount(probes.groups, minlength=probes.n_groups).astype(np.float64)
-    return (
-        np.ascontiguousarray(probes.patterns.inputs, dtype=np.int64),
-        np.ascontiguousarray(probes.patterns.targets, dtype=np.float64),
-        np.ascontiguousarray(probes.groups, dtype=np.int64),
-        counts,
-        probes.every,
-    )
+def blocked(array: np.ndarray, lanes: int) -> np.ndarray:
+    """(networks, ...) to the kernel's (blocks, ..., lanes), the last block padded with zeros.
+
+    >>> blocked(np.arange(10.0)[:, None], 8).shape  # 10 networks in two blocks of 8 lanes
+    (2, 1, 8)
+    """
+    padded = np.zeros((-(-len(array) // lanes) * lanes, *array.shape[1:]), dtype=array.dtype)
+    padded[: len(array)] = array
+    blocks = padded.reshape(-1, lanes, *array.shape[1:])
+    return np.ascontiguousarray(np.moveaxis(blocks, 1, -1))
+
+
+def unblocked(array: np.ndarray, n: int) -> np.ndarray:
+    """The kernel's (blocks, ..., lanes) back to (networks, ...), the first ``n``.
+
+    >>> x = np.random.default_rng(0).random((11, 2, 3))
+    >>> bool((unblocked(blocked(x, 4), 11) == x).all())
+    True
+    """
+    networks = np.moveaxis(array, -1, 1).reshape(-1, *array.shape[1:-1])
+    return np.ascontiguousarray(networks[:n])

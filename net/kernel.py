@@ -1,17 +1,24 @@
 """The update rule, compiled with numba: online backpropagation with momentum, many networks
-at once.
+at once, the networks side by side in SIMD lanes.
 
-Every network of a batch (one per seed) runs the same compiled code on its own arrays, one
-network after the other, so what a network computes does not depend on the batch it is in:
-seed k of a batch equals seed k run alone, bit for bit.
+The networks of a batch (one per seed) are laid out in blocks of ``LANES``, the network
+innermost: every array has a block axis first and a lane axis last, so one step of the eight
+networks of a block is the same arithmetic on eight adjacent numbers, which the compiler does
+in SIMD registers, and a block's weights (25 kB for the paper's network) stay in the core's
+first-level cache for all the steps of a call. Forward and backward pass are one loop over a
+block's steps. A lane computes exactly what it would compute alone (the same IEEE operations in
+the same order, no fused multiply-add, the exponential in plain arithmetic (``_exp``) rather
+than a library call), so seed k of a batch equals seed k run alone, bit for bit; lanes past the
+last network are padding, computed and ignored.
 
-Arrays, for N networks, V input words, H hidden units and P output units (primitives):
+Arrays, for B blocks, V input words, H hidden units, P output units (primitives) and L lanes:
 
-- ``hidden_weight`` (N, V, H): row i holds the weights from input word i (torch's
+- ``hidden_weight`` (B, V, H, L): row i holds the weights from input word i (torch's
   ``Linear.weight`` transposed, so a presented word's weights are contiguous);
-  ``hidden_bias`` (N, H); ``output_weight`` (N, H, P), also transposed; ``output_bias`` (N, P);
+  ``hidden_bias`` (B, H, L); ``output_weight`` (B, H, P, L), also transposed; ``output_bias``
+  (B, P, L);
 - a velocity (momentum buffer) of the same shape for each;
-- ``stamp`` (N, V): the step up to which each row of the hidden weights is brought.
+- ``stamp`` (B, V, L): the step up to which each row of the hidden weights is brought.
 
 Lazy momentum. A localist input gives a gradient to one row of the hidden weights only, yet
 momentum keeps the other rows moving: after k steps without gradient a velocity v has become
@@ -37,15 +44,42 @@ State = tuple[np.ndarray, ...]
 """The nine arrays of a batch: hidden weight, velocity, stamp, hidden bias, velocity, output
 weight, velocity, output bias, velocity."""
 Probes = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int]
-"""Words, targets, group of each pattern, patterns per group, and the steps between two probes."""
+"""Words, targets (B, patterns, P, L), group of each pattern, patterns per group, and the steps
+between two probes."""
+
+LANES = 16
+"""Networks side by side in a block (fewer if the batch is smaller): enough to fill the SIMD
+registers several times over, few enough that a block's arrays stay in the core's cache."""
+
+_LOG2_E = 1.4426950408889634
+_LN2_HIGH = 6.93147180369123816490e-01  # ln 2 to 32 bits: k _LN2_HIGH is exact for |k| < 2^21
+_LN2_LOW = 1.90821492927058770002e-10  # the rest of ln 2
+_TAYLOR = tuple(1.0 / math.factorial(k) for k in range(13, -1, -1))
+with np.errstate(over="ignore"):
+    _POWERS_OF_TWO = np.ldexp(1.0, np.arange(-1076, 1026))
+"""2^k for k = -1076 ... 1025 (0 and inf at the ends)."""
 
 
-@njit(**JIT)
+@njit(**JIT, inline="always")
+def _exp(x: float) -> float:
+    """e^x to within 2 ulp in the normal range, in plain arithmetic (so it vectorises and a
+    lane computes what a scalar does): x = k ln 2 + r with |r| <= ln 2 / 2, e^r by its Taylor
+    series to r^13 (remainder < 5e-18), times 2^k from a table."""
+    x = min(max(x, -746.0), 710.0)
+    k = math.floor(x * _LOG2_E + 0.5)
+    r = (x - k * _LN2_HIGH) - k * _LN2_LOW
+    p = _TAYLOR[0]
+    for c in _TAYLOR[1:]:
+        p = p * r + c
+    return p * _POWERS_OF_TWO[k + 1076]
+
+
+@njit(**JIT, inline="always")
 def _sigmoid(x: float, slope: float) -> float:
-    return 1.0 / (1.0 + math.exp(-slope * x))
+    return 1.0 / (1.0 + _exp(-slope * x))
 
 
-@njit(**JIT)
+@njit(**JIT, inline="always")
 def _forward(
     row: Array,
     hidden_bias: Array,
@@ -55,48 +89,41 @@ def _forward(
     hidden: Array,
     output: Array,
 ) -> None:
-    """Hidden and output activations for a localist input whose hidden weights are ``row``."""
-    n_hidden, n_out = output_weight.shape
+    """Hidden (H, L) and output (P, L) activations of a block for localist inputs whose hidden
+    weights are ``row`` (H, L)."""
+    n_hidden, n_out, lanes = output_weight.shape
     for a in range(n_hidden):
-        hidden[a] = _sigmoid(row[a] + hidden_bias[a], slope)
+        for lane in range(lanes):
+            hidden[a, lane] = _sigmoid(row[a, lane] + hidden_bias[a, lane], slope)
     for o in range(n_out):
-        output[o] = output_bias[o]
+        for lane in range(lanes):
+            output[o, lane] = output_bias[o, lane]
     for a in range(n_hidden):
         for o in range(n_out):
-            output[o] += output_weight[a, o] * hidden[a]
+            for lane in range(lanes):
+                output[o, lane] += output_weight[a, o, lane] * hidden[a, lane]
     for o in range(n_out):
-        output[o] = _sigmoid(output[o], slope)
+        for lane in range(lanes):
+            output[o, lane] = _sigmoid(output[o, lane], slope)
 
 
-@njit(**JIT)
-def _current_row(
-    weight: Array,
-    velocity: Array,
-    stamp: Array,
-    word: int,
-    clock: int,
-    lr: float,
-    reach: Array,
+@njit(**JIT, inline="always")
+def _current_rows(
+    weight: Array, velocity: Array, stamp: Array, word: int, clock: int, lr: float, reach: Array,
     row: Array,
-) -> None:
-    """Row ``word`` of the hidden weights as it is at step ``clock``, into ``row``; the state is
-    left alone, so reading the network never changes how it trains."""
-    step = lr * reach[clock - stamp[word]]
+) -> None:  # fmt: skip
+    """Row ``word`` of a block's hidden weights as it is at step ``clock``, into ``row`` (H, L);
+    the state is left alone, so reading the network never changes how it trains."""
+    lanes = row.shape[1]
     for a in range(row.shape[0]):
-        row[a] = weight[word, a] - step * velocity[word, a]
+        for lane in range(lanes):
+            step = lr * reach[clock - stamp[word, lane]]
+            row[a, lane] = weight[word, a, lane] - step * velocity[word, a, lane]
 
 
-@njit(**JIT)
-def _coast(weight: Array, velocity: Array, step: float, fade: float) -> None:
-    """Steps without gradient, in closed form: ``step`` is lr (m + ... + m^k), ``fade`` m^k."""
-    for a in range(weight.shape[0]):
-        weight[a] -= step * velocity[a]
-        velocity[a] *= fade
-
-
-@njit(**JIT)
+@njit(**JIT, inline="always")
 def _probe(
-    net: int,
+    block: int,
     state: State,
     clock: int,
     lr: float,
@@ -108,21 +135,25 @@ def _probe(
     counts: Array,
     out: Array,
 ) -> None:
-    """RMSE of each group of patterns for network ``net`` at step ``clock``, into ``out``."""
+    """RMSE of each group of patterns for the networks of ``block`` at step ``clock``, into
+    ``out`` (groups, L)."""
     hw, hv, stamp, hb, _, ow, _, ob, _ = state
-    n_hidden, n_out = ow.shape[1], ow.shape[2]
-    row = np.empty(n_hidden)
-    hidden = np.empty(n_hidden)
-    output = np.empty(n_out)
+    n_hidden, n_out, lanes = ow.shape[1], ow.shape[2], ow.shape[3]
+    row = np.empty((n_hidden, lanes))
+    hidden = np.empty((n_hidden, lanes))
+    output = np.empty((n_out, lanes))
     out[:] = 0.0
     for e in range(words.shape[0]):
-        _current_row(hw[net], hv[net], stamp[net], words[e], clock, lr, reach, row)
-        _forward(row, hb[net], ow[net], ob[net], slope, hidden, output)
+        _current_rows(hw[block], hv[block], stamp[block], words[e], clock, lr, reach, row)
+        _forward(row, hb[block], ow[block], ob[block], slope, hidden, output)
+        g = groups[e]
         for o in range(n_out):
-            error = output[o] - targets[net, e, o]
-            out[groups[e]] += error * error
+            for lane in range(lanes):
+                error = output[o, lane] - targets[block, e, o, lane]
+                out[g, lane] += error * error
     for g in range(out.shape[0]):
-        out[g] = math.sqrt(out[g] / (counts[g] * n_out))
+        for lane in range(lanes):
+            out[g, lane] = math.sqrt(out[g, lane] / (counts[g] * n_out))
 
 
 @njit(**JIT)
@@ -145,66 +176,99 @@ def train(
     only if ``bias`` (otherwise they stay as they are, zero for a network without them).
 
     ``state`` is the nine arrays (weights and velocities, as in the module docstring);
-    network n presents pattern p = ``order[n, j]`` at step ``clock + j``: the word
-    ``inputs[p]`` with the target ``targets[n, p]``. ``probes`` is (words, targets, groups,
-    counts, every): when the steps done reach a multiple s of ``every``, the RMSE of each
-    group of probe patterns goes into ``curves[n, :, s // every]``.
+    network n = L b + l (block b, lane l) presents pattern p = ``order[n, j]`` at step
+    ``clock + j``: the word ``inputs[p]`` with the target ``targets[b, p, :, l]``. ``probes`` is
+    (words, targets, groups, counts, every): when the steps done reach a multiple s of
+    ``every``, the RMSE of each group of probe patterns goes into ``curves[n, :, s // every]``.
     """
     hw, hv, stamp, hb, hbv, ow, ov, ob, obv = state
     probe_words, probe_targets, probe_groups, probe_counts, every = probes
-    n_nets, n_hidden, n_out = hw.shape[0], hw.shape[2], ow.shape[2]
-    hidden = np.empty(n_hidden)
-    output = np.empty(n_out)
-    delta_out = np.empty(n_out)
-    delta_hidden = np.empty(n_hidden)
-    for n in range(n_nets):
-        w1, v1, st, b1, u1 = hw[n], hv[n], stamp[n], hb[n], hbv[n]
-        w2, v2, b2, u2 = ow[n], ov[n], ob[n], obv[n]
+    n_nets, n_hidden, n_out, lanes = order.shape[0], hw.shape[2], ow.shape[2], ow.shape[3]
+    word = np.empty(lanes, dtype=np.int64)
+    pattern = np.empty(lanes, dtype=np.int64)
+    coast = np.empty(lanes)
+    fade = np.empty(lanes)
+    row = np.empty((n_hidden, lanes))
+    velocity = np.empty((n_hidden, lanes))
+    hidden = np.empty((n_hidden, lanes))
+    output = np.empty((n_out, lanes))
+    delta_out = np.empty((n_out, lanes))
+    delta_hidden = np.empty((n_hidden, lanes))
+    back = np.empty(lanes)
+    row_size = n_hidden * lanes
+    sample = np.empty((probe_counts.shape[0], lanes))
+    for block in range(hw.shape[0]):
+        w1, v1, st = hw[block].ravel(), hv[block].ravel(), stamp[block].ravel()
+        b1, u1 = hb[block], hbv[block]
+        w2, v2, b2, u2 = ow[block], ov[block], ob[block], obv[block]
+        goal = targets[block]
         countdown = every - clock % every  # steps to the next probe
         for j in range(order.shape[1]):
             step = clock + j
-            pattern = order[n, j]
-            word = inputs[pattern]
-            lag = step - st[word]
-            if lag > 0:
-                _coast(w1[word], v1[word], lr * reach[lag], decay[lag])
-            _forward(w1[word], b1, w2, b2, slope, hidden, output)
+            for lane in range(lanes):
+                n = block * lanes + lane
+                pattern[lane] = order[n, j] if n < n_nets else 0
+                word[lane] = inputs[pattern[lane]]
+                lag = step - st[word[lane] * lanes + lane]
+                coast[lane] = lr * reach[lag]  # no lag: w - 0 v and v 1, exactly w and v
+                fade[lane] = decay[lag]
+            for lane in range(lanes):  # gathered: each lane its own word's row
+                at = word[lane] * row_size + lane
+                for a in range(n_hidden):
+                    v = v1[at + a * lanes]
+                    row[a, lane] = w1[at + a * lanes] - coast[lane] * v
+                    velocity[a, lane] = v * fade[lane]
+            _forward(row, b1, w2, b2, slope, hidden, output)
             # Deltas of 1/2 sum (y - t)^2 through sigmoids of slope lambda: f' = lambda y (1 - y).
             for o in range(n_out):
-                y = output[o]
-                delta_out[o] = (y - targets[n, pattern, o]) * slope * y * (1.0 - y)
+                for lane in range(lanes):
+                    y = output[o, lane]
+                    target = goal[pattern[lane], o, lane]
+                    delta_out[o, lane] = (y - target) * slope * y * (1.0 - y)
+            # One pass over the output weights: the error sent back through each (before its
+            # update, as backpropagation wants), then its update.
             for a in range(n_hidden):
-                back = 0.0
+                for lane in range(lanes):
+                    back[lane] = 0.0
                 for o in range(n_out):
-                    back += w2[a, o] * delta_out[o]
-                delta_hidden[a] = back * slope * hidden[a] * (1.0 - hidden[a])
-            for a in range(n_hidden):
-                for o in range(n_out):
-                    v = momentum * v2[a, o] + hidden[a] * delta_out[o]
-                    v2[a, o] = v
-                    w2[a, o] -= lr * v
+                    for lane in range(lanes):
+                        w = w2[a, o, lane]
+                        back[lane] += w * delta_out[o, lane]
+                        v = momentum * v2[a, o, lane] + hidden[a, lane] * delta_out[o, lane]
+                        v2[a, o, lane] = v
+                        w2[a, o, lane] = w - lr * v
+                for lane in range(lanes):
+                    h = hidden[a, lane]
+                    delta_hidden[a, lane] = back[lane] * slope * h * (1.0 - h)
             if bias:
                 for o in range(n_out):
-                    v = momentum * u2[o] + delta_out[o]
-                    u2[o] = v
-                    b2[o] -= lr * v
+                    for lane in range(lanes):
+                        v = momentum * u2[o, lane] + delta_out[o, lane]
+                        u2[o, lane] = v
+                        b2[o, lane] -= lr * v
                 for a in range(n_hidden):
-                    v = momentum * u1[a] + delta_hidden[a]
-                    u1[a] = v
-                    b1[a] -= lr * v
-            for a in range(n_hidden):
-                v = momentum * v1[word, a] + delta_hidden[a]
-                v1[word, a] = v
-                w1[word, a] -= lr * v
-            st[word] = step + 1
+                    for lane in range(lanes):
+                        v = momentum * u1[a, lane] + delta_hidden[a, lane]
+                        u1[a, lane] = v
+                        b1[a, lane] -= lr * v
+            for lane in range(lanes):  # scattered back
+                at = word[lane] * row_size + lane
+                for a in range(n_hidden):
+                    v = momentum * velocity[a, lane] + delta_hidden[a, lane]
+                    v1[at + a * lanes] = v
+                    w1[at + a * lanes] = row[a, lane] - lr * v
+                st[word[lane] * lanes + lane] = step + 1
             countdown -= 1
             if countdown == 0:
                 countdown = every
                 _probe(
-                    n, state, step + 1, lr, slope, reach,
-                    probe_words, probe_targets, probe_groups, probe_counts,
-                    curves[n, :, (step + 1) // every],
+                    block, state, step + 1, lr, slope, reach,
+                    probe_words, probe_targets, probe_groups, probe_counts, sample,
                 )  # fmt: skip
+                s = (step + 1) // every
+                for lane in range(min(lanes, n_nets - block * lanes)):
+                    for g in range(sample.shape[0]):
+                        curves[block * lanes + lane, g, s] = sample[g, lane]
 
 
 @njit(**JIT)
@@ -220,36 +284,41 @@ def probe(
     counts: Array,
     out: Array,
 ) -> None:
-    """``out[n, g]``: the RMSE of group g of the patterns (word, target) for network n."""
-    for n in range(out.shape[0]):
-        _probe(n, state, clock, lr, slope, reach, words, targets, groups, counts, out[n])
+    """``out[b, g, l]``: the RMSE of group g of the patterns (word, target) for the network in
+    lane l of block b."""
+    for block in range(out.shape[0]):
+        _probe(block, state, clock, lr, slope, reach, words, targets, groups, counts, out[block])
 
 
 @njit(**JIT)
 def activations(
     state: State, clock: int, lr: float, slope: float, reach: Array, words: Array, out: Array
 ) -> None:
-    """``out[n, m]``: network n's output for the localist input ``words[m]``, learning off."""
+    """``out[b, m, :, l]``: the output of the network in lane l of block b for the localist
+    input ``words[m]``, learning off."""
     hw, hv, stamp, hb, _, ow, _, ob, _ = state
-    n_hidden = hw.shape[2]
-    row = np.empty(n_hidden)
-    hidden = np.empty(n_hidden)
-    for n in range(out.shape[0]):
+    n_hidden, lanes = hw.shape[2], hw.shape[3]
+    row = np.empty((n_hidden, lanes))
+    hidden = np.empty((n_hidden, lanes))
+    for block in range(out.shape[0]):
         for m in range(words.shape[0]):
-            _current_row(hw[n], hv[n], stamp[n], words[m], clock, lr, reach, row)
-            _forward(row, hb[n], ow[n], ob[n], slope, hidden, out[n, m])
+            _current_rows(hw[block], hv[block], stamp[block], words[m], clock, lr, reach, row)
+            _forward(row, hb[block], ow[block], ob[block], slope, hidden, out[block, m])
 
 
 @njit(**JIT)
 def catch_up(state: State, clock: int, lr: float, decay: Array, reach: Array) -> None:
     """Bring every row of every network's hidden weights up to step ``clock``."""
     hw, hv, stamp = state[0], state[1], state[2]
-    for n in range(hw.shape[0]):
+    lanes = hw.shape[3]
+    for block in range(hw.shape[0]):
         for word in range(hw.shape[1]):
-            lag = clock - stamp[n, word]
-            if lag > 0:
-                _coast(hw[n, word], hv[n, word], lr * reach[lag], decay[lag])
-                stamp[n, word] = clock
+            for lane in range(lanes):
+                lag = clock - stamp[block, word, lane]
+                for a in range(hw.shape[2]):
+                    hw[block, word, a, lane] -= lr * reach[lag] * hv[block, word, a, lane]
+                    hv[block, word, a, lane] *= decay[lag]
+                stamp[block, word, lane] = clock
 
 
 def momentum_tables(momentum: float, steps: int) -> tuple[np.ndarray, np.ndarray]:

@@ -153,7 +153,9 @@ class Sequences(Batch):
         self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
 
     def restart(self) -> None:
-        kernel.catch_up(self.state[:3], self.clock, self.config.learning_rate, *self._tables)
+        recurrent_kernel.catch_up(
+            self.state[:3], self.clock, self.config.learning_rate, *self._tables
+        )
         for velocity in (self.state[k] for k in (1, 4, 6, 8, 10)):
             velocity[:] = 0.0
         self.state[2][:] = 0

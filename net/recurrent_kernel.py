@@ -25,7 +25,8 @@ presented word's input weights are contiguous; the input rows keep the same lazy
 (N, O, H) (row o: from state unit o), ``output_weight`` (N, H, O), ``output_bias`` (N, O).
 
 Every network runs the same code on its own arrays, one after the other: seed k of a batch
-equals seed k alone, bit for bit.
+equals seed k alone, bit for bit. (The 2011 network's kernel, ``net.kernel``, lays its
+networks side by side in SIMD lanes instead.)
 """
 
 from __future__ import annotations
@@ -36,7 +37,6 @@ import numpy as np
 from numba import njit
 
 from groundwork.jit import JIT
-from net.kernel import _coast, _current_row
 
 Array = np.ndarray
 State = tuple[np.ndarray, ...]
@@ -44,6 +44,44 @@ State = tuple[np.ndarray, ...]
 weight, velocity, output weight, velocity, output bias, velocity."""
 Probes = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int]
 """Words, targets, lengths, group of each pattern, number of groups, steps between probes."""
+
+
+@njit(**JIT)
+def _current_row(
+    weight: Array,
+    velocity: Array,
+    stamp: Array,
+    word: int,
+    clock: int,
+    lr: float,
+    reach: Array,
+    row: Array,
+) -> None:
+    """Row ``word`` of the hidden weights as it is at step ``clock``, into ``row``; the state is
+    left alone, so reading the network never changes how it trains."""
+    step = lr * reach[clock - stamp[word]]
+    for a in range(row.shape[0]):
+        row[a] = weight[word, a] - step * velocity[word, a]
+
+
+@njit(**JIT)
+def _coast(weight: Array, velocity: Array, step: float, fade: float) -> None:
+    """Steps without gradient, in closed form: ``step`` is lr (m + ... + m^k), ``fade`` m^k."""
+    for a in range(weight.shape[0]):
+        weight[a] -= step * velocity[a]
+        velocity[a] *= fade
+
+
+@njit(**JIT)
+def catch_up(state: State, clock: int, lr: float, decay: Array, reach: Array) -> None:
+    """Bring every row of every network's hidden weights up to step ``clock``."""
+    hw, hv, stamp = state[0], state[1], state[2]
+    for n in range(hw.shape[0]):
+        for word in range(hw.shape[1]):
+            lag = clock - stamp[n, word]
+            if lag > 0:
+                _coast(hw[n, word], hv[n, word], lr * reach[lag], decay[lag])
+                stamp[n, word] = clock
 
 
 @njit(**JIT)

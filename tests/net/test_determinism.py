@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import net
+from net import kernel
 from net.config import TrainingConfig
 from net.presentation import Sweeps
 
@@ -67,3 +68,13 @@ def test_two_worker_processes_give_the_same_run(four_levels, model):
     for ours, theirs in zip(alone.levels, shared.levels, strict=True):
         assert np.array_equal(ours.curves, theirs.curves)
         assert all(map(np.array_equal, ours.exact_sequence, theirs.exact_sequence))
+
+
+def test_seed_k_of_a_batch_of_many_blocks_equals_seed_k_alone(paper):
+    """A batch wider than the kernel's SIMD lanes (two blocks, the second padded) against
+    each seed computed alone, where the compiled loops run on one lane."""
+    config = TrainingConfig(iterations=300, record_every=50, rehearse=True)
+    seeds = [kernel.LANES + 3, 0, *range(2, kernel.LANES + 3)]
+    batch = net.train(paper, config, seeds=seeds)
+    for k in (0, 1, kernel.LANES - 1, kernel.LANES + 1):
+        assert_same_network(batch, k, net.train(paper, config, seeds=[seeds[k]]), 0)

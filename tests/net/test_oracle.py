@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 import torch
 
+from net import kernel
 from net.architecture import Patterns
 from net.config import TrainingConfig
 from net.engine import Networks
@@ -77,3 +78,15 @@ def test_weights_start_uniform_within_the_init_range():
     assert values.min() >= -0.5 and values.max() <= 0.5
     assert values.min() < -0.45 and values.max() > 0.45
     assert abs(values.mean()) < 0.05
+
+
+def test_the_kernels_exponential_is_within_two_ulp_of_the_libraries():
+    x = np.concatenate(
+        [np.linspace(-745, 709, 200_001), np.random.default_rng(0).normal(0, 8, 10**5)]
+    )
+    ours = np.array([kernel._exp(v) for v in x[::97]])
+    exact = np.exp(x[::97])
+    ulp = np.spacing(exact)
+    normal = exact > np.finfo(np.float64).tiny
+    assert np.all(np.abs(ours - exact)[normal] <= 2 * ulp[normal])
+    assert kernel._exp(-800.0) == 0.0 and np.isinf(kernel._exp(800.0))
