@@ -51,27 +51,29 @@ LANES = 16
 """Networks side by side in a block (fewer if the batch is smaller): enough to fill the SIMD
 registers several times over, few enough that a block's arrays stay in the core's cache."""
 
-_LOG2_E = 1.4426950408889634
-_LN2_HIGH = 6.93147180369123816490e-01  # ln 2 to 32 bits: k _LN2_HIGH is exact for |k| < 2^21
-_LN2_LOW = 1.90821492927058770002e-10  # the rest of ln 2
-_TAYLOR = tuple(1.0 / math.factorial(k) for k in range(13, -1, -1))
+_SCALE = 32 / math.log(2)
+_LN2_HIGH = 6.93147180369123816490e-01 / 32  # ln 2 / 32 to 32 bits: k _LN2_HIGH is exact
+_LN2_LOW = 1.90821492927058770002e-10 / 32  # the rest of ln 2 / 32
+_TAYLOR = tuple(1.0 / math.factorial(k) for k in range(6, -1, -1))
+_FRACTIONS = np.exp2(np.arange(32) / 32)
+"""2^(j/32) for j = 0 ... 31."""
 with np.errstate(over="ignore"):
-    _POWERS_OF_TWO = np.ldexp(1.0, np.arange(-1076, 1026))
-"""2^k for k = -1076 ... 1025 (0 and inf at the ends)."""
+    _POWERS_OF_TWO = np.ldexp(1.0, np.arange(-1080, 1030))
+"""2^m for m = -1080 ... 1029 (0 and inf at the ends)."""
 
 
 @njit(**JIT, inline="always")
 def _exp(x: float) -> float:
-    """e^x to within 2 ulp in the normal range, in plain arithmetic (so it vectorises and a
-    lane computes what a scalar does): x = k ln 2 + r with |r| <= ln 2 / 2, e^r by its Taylor
-    series to r^13 (remainder < 5e-18), times 2^k from a table."""
+    """e^x to within 2 ulp in the normal range, in plain arithmetic (so it vectorises, and a
+    lane computes what a scalar does): x = (32 m + j) ln 2 / 32 + r with |r| <= ln 2 / 64,
+    e^r by its Taylor series to r^6 (remainder < 4e-18), times 2^(j/32) and 2^m from tables."""
     x = min(max(x, -746.0), 710.0)
-    k = math.floor(x * _LOG2_E + 0.5)
+    k = math.floor(x * _SCALE + 0.5)
     r = (x - k * _LN2_HIGH) - k * _LN2_LOW
     p = _TAYLOR[0]
     for c in _TAYLOR[1:]:
         p = p * r + c
-    return p * _POWERS_OF_TWO[k + 1076]
+    return p * _FRACTIONS[k & 31] * _POWERS_OF_TWO[(k >> 5) + 1080]
 
 
 @njit(**JIT, inline="always")
