@@ -11,7 +11,9 @@ between them). Measured, with ``torch.set_num_threads(1)`` and numba's single-th
   ``optim.SGD(lr=0.2, momentum=0.9)``, one ``backward()`` per pattern, the same curriculum;
 - ``net.train`` for 1, 10, 100 and 1000 seeds of that curriculum (issue 3 targets: one run
   under 1 s; 100 seeds under 5 s, aim 2 s, at least 100x the naive loop's throughput), beside
-  the same update batched over seeds in numpy array operations (what numba replaced);
+  the same update batched over seeds in numpy array operations (what numba replaced) and the
+  floor of the arithmetic: the operations of a seed-iteration (``flops_per_iteration``) at
+  this core's peak measured in the same run (``peak_flops``);
 - ``net.train`` on lexicons of 14, 1,000 and 10,000 words (8 primitives, the rest defined
   words over two higher levels), one seed: the cost of an iteration should not grow with the
   vocabulary. Timed without and with the RMSE curves, whose probes cover every pattern
@@ -25,14 +27,18 @@ curriculum (target < 1 s), 100 seeds batched (target < 20 s), and the cost of an
 against the 2011 kernel's and a plain per-sample torch loop of the same network (``RecurrentNet``,
 teacher-forced, ``optim.SGD``), all in the same run. ``--part command`` times ``kb train
 --seeds 1`` as a user runs it, a whole process (target <= 1 s), beside the bare
-``python -c "import kb"`` of the same run. On a machine shared with other work, every figure
-is the minimum of ``--repeat`` runs.
+``python -c "import kb"`` of the same run, and its first run with an empty cache. ``--part
+workers`` times 1,000 seeds in one process and in two (issue 14: <= 10 s). On a machine shared
+with other work, every figure is the minimum of ``--repeat`` runs; the load average is printed
+and recorded. ``--compare OLD.json`` prints every figure of an earlier ``--json`` (the code
+before a change, run the same way) beside this run's.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import random
 import subprocess
 import sys
@@ -42,6 +48,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from numba import njit
 from torch import nn
 
 import kb
@@ -50,6 +57,42 @@ from net.report import markdown
 from net.transfer import COMBINE, ground_directly
 
 PAPER_PRIMITIVES = ("PUSH", "PULL", "GRASP", "RELEASE", "STOP", "SMILE", "FROWN", "NEUTRAL")
+
+EXP_FLOPS = 36
+"""Floating-point operations of the kernel's exponential (``net.kernel._exp``): clamping (2),
+reduction (5), 13 Horner steps (26), rounding, scaling (3)."""
+
+
+def flops_per_iteration(hidden: int = 8, outputs: int = 8, probe_words: int = 14) -> float:
+    """Floating-point operations of one seed-iteration of the 2011 network's update, as the
+    kernel does it: bringing the word's row up (3 H), hidden layer (H (4 + exp)), output layer
+    (2 P H + P (3 + exp)), output deltas (5 P), back-propagation and update of the output
+    weights in one pass (7 P H), hidden deltas (4 H), biases (4 (H + P)), the row's update
+    (4 H), and the RMSE probes every 100 iterations (each probe word: 3 H + a forward pass +
+    3 P)."""
+    h, p = hidden, outputs
+    forward = h * (4 + EXP_FLOPS) + 2 * p * h + p * (3 + EXP_FLOPS)
+    step = 3 * h + forward + 5 * p + 7 * p * h + 4 * h + 4 * (h + p) + 4 * h
+    probes = probe_words * (3 * h + forward + 3 * p) / 100
+    return step + probes
+
+
+@njit(error_model="numpy")
+def _multiply_add(x: np.ndarray, a: float, b: float, rounds: int) -> None:
+    for _ in range(rounds):
+        for i in range(x.shape[0]):
+            x[i] = x[i] * a + b
+
+
+def peak_flops(repeat: int = 5) -> float:
+    """This core's measured float64 rate on the kernel's kind of arithmetic: a multiply and an
+    add (numba, no fused multiply-add, as the kernel compiles) over an array in the first-level
+    cache, in SIMD registers; the best of ``repeat`` runs, in operations a second."""
+    x = np.ones(2048)
+    rounds = 20_000
+    _multiply_add(x, 0.999, 0.001, 1)
+    seconds = best(lambda: _multiply_add(x, 0.999, 0.001, rounds), repeat)
+    return 2 * x.size * rounds / seconds
 
 
 def naive_curriculum(base: kb.KnowledgeBase, config: net.TrainingConfig, seed: int) -> float:
@@ -218,29 +261,39 @@ def recurrent_part(repeat: int) -> dict[str, object]:
 
 
 def command_part(repeat: int) -> dict[str, object]:
-    """``kb train --seeds 1`` end to end, beside the bare import of kb in the same run."""
+    """``kb train --seeds 1`` end to end, beside the bare import of kb in the same run; and the
+    very first run, with an empty cache (the compiled kernels compiled and written)."""
     command = Path(sys.executable).with_name("kb")  # the console script pip installed
 
-    def train() -> None:
+    def train(env: dict[str, str] | None = None) -> None:
         with tempfile.TemporaryDirectory() as folder:
             args = [command, "train", "--seeds", "1", "-q", "--out", f"{folder}/run"]
-            subprocess.run(args, check=True, capture_output=True)
+            subprocess.run(args, check=True, capture_output=True, env=env)
 
     def import_kb() -> None:
         subprocess.run([sys.executable, "-c", "import kb"], check=True, capture_output=True)
 
+    def cold() -> None:
+        with tempfile.TemporaryDirectory() as cache:
+            train(os.environ | {"GROUNDWORK_CACHE": cache})
+
     train()  # the compiled kernels into numba's cache, if they are not there yet
     seconds = best(train, repeat)
     floor = best(import_kb, repeat)
-    rows = [["kb train --seeds 1: s", f"{seconds:.2f}", "<= 1", f"{floor:.2f}"]]
+    first = best(cold, 1)
+    rows = [
+        ["kb train --seeds 1: s", f"{seconds:.2f}", "<= 1", f"{floor:.2f}"],
+        ["the same, first run (empty cache): s", f"{first:.2f}", "—", f"{floor:.2f}"],
+    ]
     print("\n## kb train --seeds 1, a whole process\n")
     print(markdown(["figure", "measured", "target", "python -c 'import kb'"], rows))
-    return {"kb_train_seconds": seconds, "import_kb_seconds": floor}
+    return {"kb_train_seconds": seconds, "import_kb_seconds": floor, "first_run_seconds": first}
 
 
-def workers_part(n_seeds: int = 1000) -> dict[str, object]:
+def workers_part(peak: float, n_seeds: int = 1000) -> dict[str, object]:
     """``n_seeds`` seeds of the paper's curriculum in one process and shared by two
-    (``--workers 2``), beside the issue's target (10 s); the runs are checked identical."""
+    (``--workers 2``), beside the issue's target (10 s) and the floor of the arithmetic at
+    this core's measured peak (``peak`` operations a second); the runs are checked identical."""
     paper, config = kb.load(), net.TrainingConfig()
     net.train(paper, config.model_copy(update={"iterations": 10}), seeds=[0])
     times, runs = {}, {}
@@ -249,14 +302,66 @@ def workers_part(n_seeds: int = 1000) -> dict[str, object]:
         runs[workers] = net.train(paper, config, seeds=range(n_seeds), workers=workers)
         times[workers] = time.perf_counter() - started
     same = all(np.array_equal(runs[1].weights[k], runs[2].weights[k]) for k in runs[1].weights)
+    same = same and all(
+        np.array_equal(a.curves, b.curves)
+        for a, b in zip(runs[1].levels, runs[2].levels, strict=True)
+    )
     steps = len(paper.levels) * config.iterations * n_seeds
+    floor_us = 1e6 * flops_per_iteration() / peak
     rows = [
-        [f"{w} process{'es' * (w > 1)}", f"{t:.1f}", "<= 10", f"{1e6 * t / steps:.3f}"]
+        [
+            f"{w} process{'es' * (w > 1)}",
+            f"{t:.1f}",
+            "<= 10",
+            f"{steps * floor_us / 1e6 / w:.1f}",
+            f"{1e6 * t / steps:.3f}",
+            f"{floor_us:.3f}",
+        ]
         for w, t in times.items()
     ]
     print(f"\n## {n_seeds:,} seeds of the paper's curriculum (identical: {same})\n")
-    print(markdown(["", "seconds", "target", "µs a seed-iteration"], rows))
-    return {"seconds": times, "identical": same}
+    print(
+        f"floor: {flops_per_iteration():.0f} operations a seed-iteration at the measured peak "
+        f"{peak / 1e9:.1f} GFLOP/s a core\n"
+    )
+    header = ["", "seconds", "target", "floor: s", "µs a seed-iteration", "floor: µs"]
+    print(markdown(header, rows))
+    return {"seconds": times, "identical": same, "floor_us_per_seed_iteration": floor_us}
+
+
+def compare(before: dict[str, object], after: dict[str, object]) -> None:
+    """Every figure of an earlier run (``--json`` of the code before a change) beside this
+    run's, in one table."""
+    old, new = _leaves(before), _leaves(after)
+    rows = []
+    for key in [*old, *(k for k in new if k not in old)]:
+        a, b = old.get(key), new.get(key)
+        ratio = f"{a / b:.2f}x" if a and b else "—"
+        rows.append([key, _show(a), _show(b), ratio])
+    print("\n## Before and after (before / after: the speed-up)\n")
+    print(markdown(["figure", "before", "after", "before / after"], rows))
+
+
+def _leaves(figures: object, path: str = "") -> dict[str, float]:
+    if isinstance(figures, dict):
+        found: dict[str, float] = {}
+        for key, value in figures.items():
+            found |= _leaves(value, f"{path}.{key}" if path else str(key))
+        return found
+    if isinstance(figures, list):
+        found = {}
+        for row in figures:
+            label = next((f"{k}={row[k]}" for k in ("seeds", "words") if k in row), "")
+            found |= _leaves({k: v for k, v in row.items() if k not in ("seeds", "words")},
+                             f"{path}[{label}]")  # fmt: skip
+        return found
+    if isinstance(figures, bool) or not isinstance(figures, int | float):
+        return {}
+    return {path: float(figures)}
+
+
+def _show(value: float | None) -> str:
+    return "—" if value is None else f"{value:.4g}"
 
 
 def main() -> None:
@@ -274,19 +379,32 @@ def main() -> None:
         "--naive-iterations", type=int, default=30_000, help="per level, for the naive loop"
     )
     parser.add_argument("--json", type=Path, help="also write the figures here")
+    parser.add_argument(
+        "--compare", type=Path, help="an earlier --json, to print beside this run's figures"
+    )
     args = parser.parse_args()
     torch.set_num_threads(1)
     paper, config = kb.load(), net.TrainingConfig()
     levels = len(paper.levels)
-    figures: dict[str, object] = {"torch_threads": torch.get_num_threads()}
+    peak = peak_flops()
+    figures: dict[str, object] = {
+        "torch_threads": torch.get_num_threads(),
+        "load_average": os.getloadavg()[0],
+        "peak_gflops": peak / 1e9,
+    }
+    print(
+        f"load average {figures['load_average']:.1f} on {os.cpu_count()} cores; measured peak "
+        f"{peak / 1e9:.1f} GFLOP/s a core (float64 multiply-add, SIMD); "
+        f"{flops_per_iteration():.0f} operations a seed-iteration of the paper's network"
+    )
     if args.part in ("all", "command"):
         figures["command"] = command_part(args.repeat)
     if args.part in ("all", "recurrent"):
         figures["recurrent"] = recurrent_part(args.repeat)
     if args.part in ("all", "workers"):
-        figures["workers"] = workers_part()
+        figures["workers"] = workers_part(peak)
     if args.part in ("recurrent", "command", "workers"):
-        _write(args.json, figures)
+        _finish(args, figures)
         return
 
     started = time.perf_counter()
@@ -325,6 +443,7 @@ def main() -> None:
                 f"{seconds:.3f}",
                 f"{1e6 * seconds / steps:.1f}",
                 f"{1e6 * seconds / steps / n:.3f}",
+                f"{1e6 * flops_per_iteration() / peak:.3f}",
                 f"{naive_same:,.0f}",
                 f"{naive_same / seconds:,.0f}x",
                 f"{numpy_us:.0f} µs, {numpy_us * steps / 1e6:.1f} s",
@@ -332,7 +451,7 @@ def main() -> None:
         )
     figures["seeds"] = rows
     print("\n## Seeds: the paper's curriculum (3 x 30,000 iterations)\n")
-    header = ["seeds", "seconds", "µs an iteration", "µs a network-iteration"]
+    header = ["seeds", "seconds", "µs an iteration", "µs a network-iteration", "floor: µs"]
     header += ["naive loop, same work: s", "speed-up", "numpy batched: an iteration, a curriculum"]
     print(markdown(header, table))
 
@@ -375,13 +494,15 @@ def main() -> None:
     header = ["words", "seconds", "µs an iteration", "s a level (fixed)"]
     header += ["with RMSE curves: s", "naive loop: µs an iteration"]
     print(markdown(header, table))
-    _write(args.json, figures)
+    _finish(args, figures)
 
 
-def _write(path: Path | None, figures: dict[str, object]) -> None:
-    if path:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(figures, indent=2) + "\n")
+def _finish(args: argparse.Namespace, figures: dict[str, object]) -> None:
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(figures, indent=2) + "\n")
+    if args.compare:
+        compare(json.loads(args.compare.read_text()), figures)
 
 
 if __name__ == "__main__":
