@@ -22,6 +22,7 @@ the accuracy with true features.
 from __future__ import annotations
 
 import argparse
+import os
 import time
 from pathlib import Path
 
@@ -73,8 +74,9 @@ def main() -> None:
                            f.shape == obj.shape))  # fmt: skip
         seconds = time.perf_counter() - started
         table = np.array(errors, dtype=np.float64).reshape(-1, 4)
+        load = ", ".join(f"{value:.1f}" for value in os.getloadavg())
         print(f"## {robot}: {len(perceived)}/{len(catalogue.objects)} objects measured "
-              f"in {seconds:.0f} s (machine shared: times are loaded)")  # fmt: skip
+              f"in {seconds:.0f} s (load average {load} on {os.cpu_count()} cores)")  # fmt: skip
         if len(table):
             print(f"  mean absolute error: mass {table[:, 0].mean() * 1000:.2f} g, "
                   f"size {table[:, 1].mean() * 1000:.2f} mm, colour {table[:, 2].mean():.3f}; "

@@ -17,9 +17,10 @@ Two senses, both the robot's own:
   (iCub's elbow, the Panda's wrist); it sets the object down, lifts the empty hand, holds still
   and reads again (the tare). The vertical difference of the two forces is its weight.
 
-The outcome is achieved when every measurement was made: the object seen, lifted and let go
-(where it went after, if not at rest on the table, the reason says). What was measured goes
-into the action's ``measured`` values; :meth:`Features.from_measured` reads them back.
+The outcome is achieved when every measurement was made: the object seen, lifted, still held
+once weighed, and let go (where it went after, if not at rest on the table, the reason says).
+What was measured goes into the action's ``measured`` values; :meth:`Features.from_measured`
+reads them back.
 """
 
 from __future__ import annotations
@@ -290,6 +291,12 @@ def perceive(body: Embodiment) -> Program:
         return Outcome(False, f"perceive: cannot lift the object to weigh it: {lifted.reason}")
     loaded = Weigh("weigh the object held up", joint)
     yield loaded
+    if not body.holding():
+        return Outcome(
+            False,
+            "perceive: the object slipped from the hand while it was weighed: "
+            + body.hand_contacts(),
+        )
     # RELEASE sets the object down and lifts the open hand clear of it: the tare. An object
     # that then rolls away was weighed all the same; the reason says where it went.
     put_down = yield from release(body)
