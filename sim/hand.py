@@ -134,12 +134,10 @@ class Hand:
                 ):
                     self.links[digit].append(int(joint))
         for link in self.all_links():
-            self.client.changeDynamics(
-                body.body,
-                link,
-                localInertiaDiagonal=(ARMATURE,) * 3,
-                maxJointVelocity=2 * FINGER_SPEED,
-            )
+            # No joint-speed clamp: PyBullet cuts a clamped joint's speed without a reaction
+            # force, momentum the arm's force sensor never sees (a held ball trembling in the
+            # fingers was weighed up to 13 % light).
+            self.client.changeDynamics(body.body, link, localInertiaDiagonal=(ARMATURE,) * 3)
             # A call of its own: given with the inertia, it does not take effect (PyBullet 3.2).
             self.client.changeDynamics(body.body, link, jointDamping=FINGER_DAMPING)
         # Friction anchors: each contact's friction also corrects the drift of its contact point,
