@@ -2,7 +2,7 @@
 size, as iCub's actionPrimitives picks a hand sequence for what it is to grasp.
 
 The hand (:mod:`sim.hand`) closes its fingers toward the wrist and its thumb across the palm:
-thumb and fingers meet at right angles, not head on. Two grasps use that:
+thumb and fingers meet at right angles, not head on. Three grasps work with that:
 
 - **diagonal** (cubes and cylinders larger than ``SMALL``): the open hand comes down until the
   palm touches the object's top and everything closes at once. A cube is turned by
@@ -19,11 +19,11 @@ thumb and fingers meet at right angles, not head on. Two grasps use that:
   until it touches the ball, the thumb swings under the palm, and the fingers curl whole
   around the ball's far side, pushing it onto the thumb.
 
-Letting go of a wrapped object, only the fingers open: the thumb stays under
-the palm until the hand is shaped for the next grasp (swung out fast beside a ball resting on
-the table, it would flick the ball off the table).
+Letting go of a wrapped object, only the fingers open: the thumb stays under the palm until
+the hand is shaped for the next grasp (swung out fast beside a ball resting on the table, it
+flicked the ball off the table).
 
-Both hold by friction alone, each finger motor at its bounded torque
+All hold by friction alone, each finger motor at its bounded torque
 (:data:`sim.hand.FINGER_TORQUE`): a frictionless or a too heavy object slips out as the hand
 lifts, and GRASP says so.
 
@@ -68,15 +68,20 @@ HOOK = 0.2
 """rad: the fingers' proximal flexion while their distal joints bend (the hook): the finger
 tips come down beyond the object, clear of the table, before the fingers curl it in."""
 
-WRAP_X = 0.03
+HOOK_DISTAL = 1.0
+"""rad: the fingers' distal flexion in the hook: bent less than fully, the tips come down
+further out, beyond even the smallest ball's far side."""
+
+WRAP_X = 0.034
 """m: the palm frame's x of the wrapped object's centre, less its radius: its near side clear
-of the thumb wall as the hand comes down."""
+of the thumb wall as the hand comes down (the descent drifts by up to 1 cm toward the thumb;
+with less room the smallest balls met the thumb on the way down and were pushed out)."""
 
 WRAP_Y = -0.02
 """m: the palm frame's y of the wrapped object's centre: in line with the thumb wall, under the
 index and middle fingers."""
 
-HOOK_REACH = 0.058
+HOOK_REACH = 0.062
 """m: the palm frame's x of the hooked finger tips; an object whose centre would go further out
 is too big to hook beyond, and the hand takes it by the power grasp."""
 
@@ -141,7 +146,8 @@ def choose(shape: str, size: float) -> Grasp:
             (("set the thumb under the palm", wall), ("curl the fingers around it", flexed)),
             SQUEEZE,
         )
-    hook = {**flexed, **{f"{finger}_proximal": HOOK for finger in FINGERS}}
+    hook = {**flexed, **{f"{finger}_proximal": HOOK for finger in FINGERS},
+            **{f"{finger}_distal": HOOK_DISTAL for finger in FINGERS}}  # fmt: skip
     return Grasp(
         "wrap",
         wall,
