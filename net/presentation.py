@@ -43,10 +43,14 @@ class Sweeps:
             order[:] = (self._taken + np.arange(count)) % n_patterns
         else:
             for n, rng in enumerate(self._rngs):
-                missing = count - len(self._pending[n])
-                sweeps = -(-max(missing, 0) // n_patterns)
-                fresh = rng.permuted(np.tile(self._patterns, (sweeps, 1)), axis=1).ravel()
-                queue = np.concatenate((self._pending[n], fresh))
-                order[n], self._pending[n] = queue[:count], queue[count:]
+                pending = self._pending[n]
+                used = min(len(pending), count)
+                sweeps = -(-(count - used) // n_patterns)
+                fresh = np.empty((sweeps, n_patterns), dtype=np.int64)
+                fresh[:] = self._patterns
+                fresh = rng.permuted(fresh, axis=1, out=fresh).ravel()
+                order[n, :used] = pending[:used]
+                order[n, used:] = fresh[: count - used]
+                self._pending[n] = np.concatenate((pending[used:], fresh[count - used :]))
         self._taken += count
         return order
