@@ -40,6 +40,7 @@ import argparse
 import json
 import os
 import random
+import resource
 import subprocess
 import sys
 import tempfile
@@ -79,20 +80,33 @@ def flops_per_iteration(hidden: int = 8, outputs: int = 8, probe_words: int = 14
 
 @njit(error_model="numpy")
 def _multiply_add(x: np.ndarray, a: float, b: float, rounds: int) -> None:
+    """x <- a x + b, 8 times, on 8 independent rows: enough independent work to keep both of a
+    core's floating-point units busy, the columns in SIMD registers."""
     for _ in range(rounds):
-        for i in range(x.shape[0]):
-            x[i] = x[i] * a + b
+        for i in range(x.shape[1]):
+            v0, v1, v2, v3 = x[0, i], x[1, i], x[2, i], x[3, i]
+            v4, v5, v6, v7 = x[4, i], x[5, i], x[6, i], x[7, i]
+            for _ in range(8):
+                v0, v1, v2, v3 = v0 * a + b, v1 * a + b, v2 * a + b, v3 * a + b
+                v4, v5, v6, v7 = v4 * a + b, v5 * a + b, v6 * a + b, v7 * a + b
+            x[0, i], x[1, i], x[2, i], x[3, i] = v0, v1, v2, v3
+            x[4, i], x[5, i], x[6, i], x[7, i] = v4, v5, v6, v7
 
 
-def peak_flops(repeat: int = 5) -> float:
-    """This core's measured float64 rate on the kernel's kind of arithmetic: a multiply and an
-    add (numba, no fused multiply-add, as the kernel compiles) over an array in the first-level
-    cache, in SIMD registers; the best of ``repeat`` runs, in operations a second."""
-    x = np.ones(2048)
-    rounds = 20_000
+def peak_flops(repeat: int = 7) -> float:
+    """This core's measured float64 rate on the kernel's kind of arithmetic, in operations a
+    second of CPU time (so another job on the machine does not count against it): multiplies
+    and adds compiled as the kernel is (numba, no fused multiply-add, SIMD), on an array in
+    the first-level cache; the best of ``repeat`` runs."""
+    x = np.ones((8, 256))
+    rounds = 2000
     _multiply_add(x, 0.999, 0.001, 1)
-    seconds = best(lambda: _multiply_add(x, 0.999, 0.001, rounds), repeat)
-    return 2 * x.size * rounds / seconds
+    times = []
+    for _ in range(repeat):
+        started = time.process_time()
+        _multiply_add(x, 0.999, 0.001, rounds)
+        times.append(time.process_time() - started)
+    return 2 * 8 * x.size * rounds / min(times)
 
 
 def naive_curriculum(base: kb.KnowledgeBase, config: net.TrainingConfig, seed: int) -> float:
@@ -262,32 +276,48 @@ def recurrent_part(repeat: int) -> dict[str, object]:
 
 def command_part(repeat: int) -> dict[str, object]:
     """``kb train --seeds 1`` end to end, beside the bare import of kb in the same run; and the
-    very first run, with an empty cache (the compiled kernels compiled and written)."""
+    very first run, with an empty cache (the compiled kernels compiled and written). Each in
+    wall-clock seconds and in CPU seconds of the process (what another job on the machine does
+    not inflate), the least of ``repeat`` runs."""
     command = Path(sys.executable).with_name("kb")  # the console script pip installed
 
-    def train(env: dict[str, str] | None = None) -> None:
+    def run(args: list[object], env: dict[str, str] | None = None) -> tuple[float, float]:
+        before, started = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
+        subprocess.run(args, check=True, capture_output=True, env=env)
+        after, wall = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter() - started
+        return wall, (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
+
+    def train(env: dict[str, str] | None = None) -> tuple[float, float]:
         with tempfile.TemporaryDirectory() as folder:
-            args = [command, "train", "--seeds", "1", "-q", "--out", f"{folder}/run"]
-            subprocess.run(args, check=True, capture_output=True, env=env)
+            return run([command, "train", "--seeds", "1", "-q", "--out", f"{folder}/run"], env)
 
-    def import_kb() -> None:
-        subprocess.run([sys.executable, "-c", "import kb"], check=True, capture_output=True)
-
-    def cold() -> None:
+    def cold() -> tuple[float, float]:
         with tempfile.TemporaryDirectory() as cache:
-            train(os.environ | {"GROUNDWORK_CACHE": cache})
+            return train(os.environ | {"GROUNDWORK_CACHE": cache})
+
+    def least(work, times: int) -> tuple[float, float]:
+        runs = [work() for _ in range(times)]
+        return min(wall for wall, _ in runs), min(cpu for _, cpu in runs)
 
     train()  # the compiled kernels into numba's cache, if they are not there yet
-    seconds = best(train, repeat)
-    floor = best(import_kb, repeat)
-    first = best(cold, 1)
+    seconds, cpu = least(train, repeat)
+    floor, floor_cpu = least(lambda: run([sys.executable, "-c", "import kb"]), repeat)
+    first, first_cpu = least(cold, 1)
     rows = [
-        ["kb train --seeds 1: s", f"{seconds:.2f}", "<= 1", f"{floor:.2f}"],
-        ["the same, first run (empty cache): s", f"{first:.2f}", "—", f"{floor:.2f}"],
+        ["kb train --seeds 1: s", f"{seconds:.2f}", f"{cpu:.2f}", "<= 1", f"{floor:.2f}"],
+        ["the same, first run (empty cache): s", f"{first:.2f}", f"{first_cpu:.2f}", "—", "—"],
+        ["python -c 'import kb' alone: s", f"{floor:.2f}", f"{floor_cpu:.2f}", "—", "—"],
     ]
     print("\n## kb train --seeds 1, a whole process\n")
-    print(markdown(["figure", "measured", "target", "python -c 'import kb'"], rows))
-    return {"kb_train_seconds": seconds, "import_kb_seconds": floor, "first_run_seconds": first}
+    print(markdown(["figure", "wall clock", "CPU", "target", "import kb (wall)"], rows))
+    return {
+        "kb_train_seconds": seconds,
+        "kb_train_cpu_seconds": cpu,
+        "import_kb_seconds": floor,
+        "import_kb_cpu_seconds": floor_cpu,
+        "first_run_seconds": first,
+        "first_run_cpu_seconds": first_cpu,
+    }
 
 
 def workers_part(peak: float, n_seeds: int = 1000) -> dict[str, object]:
@@ -296,11 +326,13 @@ def workers_part(peak: float, n_seeds: int = 1000) -> dict[str, object]:
     this core's measured peak (``peak`` operations a second); the runs are checked identical."""
     paper, config = kb.load(), net.TrainingConfig()
     net.train(paper, config.model_copy(update={"iterations": 10}), seeds=[0])
-    times, runs = {}, {}
+    times, runs, cpu = {}, {}, 0.0
     for workers in (1, 2):
-        started = time.perf_counter()
+        started, cpu_started = time.perf_counter(), time.process_time()
         runs[workers] = net.train(paper, config, seeds=range(n_seeds), workers=workers)
         times[workers] = time.perf_counter() - started
+        if workers == 1:
+            cpu = time.process_time() - cpu_started
     same = all(np.array_equal(runs[1].weights[k], runs[2].weights[k]) for k in runs[1].weights)
     same = same and all(
         np.array_equal(a.curves, b.curves)
@@ -319,6 +351,16 @@ def workers_part(peak: float, n_seeds: int = 1000) -> dict[str, object]:
         ]
         for w, t in times.items()
     ]
+    rows.append(
+        [
+            "1 process, CPU time",
+            f"{cpu:.1f}",
+            "<= 10",
+            f"{steps * floor_us / 1e6:.1f}",
+            f"{1e6 * cpu / steps:.3f}",
+            f"{floor_us:.3f}",
+        ]
+    )
     print(f"\n## {n_seeds:,} seeds of the paper's curriculum (identical: {same})\n")
     print(
         f"floor: {flops_per_iteration():.0f} operations a seed-iteration at the measured peak "
@@ -326,7 +368,12 @@ def workers_part(peak: float, n_seeds: int = 1000) -> dict[str, object]:
     )
     header = ["", "seconds", "target", "floor: s", "µs a seed-iteration", "floor: µs"]
     print(markdown(header, rows))
-    return {"seconds": times, "identical": same, "floor_us_per_seed_iteration": floor_us}
+    return {
+        "seconds": times,
+        "cpu_seconds_one_process": cpu,
+        "identical": same,
+        "floor_us_per_seed_iteration": floor_us,
+    }
 
 
 def compare(before: dict[str, object], after: dict[str, object]) -> None:
@@ -443,7 +490,7 @@ def main() -> None:
                 f"{seconds:.3f}",
                 f"{1e6 * seconds / steps:.1f}",
                 f"{1e6 * seconds / steps / n:.3f}",
-                f"{1e6 * flops_per_iteration() / peak:.3f}",
+                f"{1e6 * flops_per_iteration() / peak:.4f}",
                 f"{naive_same:,.0f}",
                 f"{naive_same / seconds:,.0f}x",
                 f"{numpy_us:.0f} µs, {numpy_us * steps / 1e6:.1f} s",
