@@ -53,6 +53,9 @@ class Budget:
     """Stages the moves are spread over, one temperature each, the set made minimal after
     each."""
     seed: int = 0
+    linear_rounds: int = 0
+    """Linear relaxations solved first, each adding the cycles the last one left short (they
+    tighten the pool of cycles cheaply before the integer programs)."""
     rounds: int = 2
     """Integer programs solved for the lower bound (each adds the cycles the last one left)."""
     nodes: int = 1_000
@@ -65,8 +68,8 @@ class Budget:
     @classmethod
     def exact(cls, time_limit: float | None = 600.0, **changes: object) -> Budget:
         """The budget of ``--exact``: integer programs to optimality, round after round."""
-        return cls(**{"rounds": 200, "nodes": 100_000, "gap": 0.0, "time_limit": time_limit,
-                      **changes})  # type: ignore[arg-type]  # fmt: skip
+        return cls(**{"linear_rounds": 100, "rounds": 200, "nodes": 100_000, "gap": 0.0,
+                      "time_limit": time_limit, **changes})  # type: ignore[arg-type]  # fmt: skip
 
 
 DEFAULT_BUDGET = Budget()
@@ -245,6 +248,7 @@ def _solve(
         if len(nodes) <= SMALL_COMPONENT:
             budget = Budget.exact(time_limit=None)
         programs = CyclePrograms(graph, deadline=deadline)
+        programs.linear_rounds(budget.linear_rounds)
         programs.integer_rounds(budget.rounds, budget.nodes, budget.gap, mask)
         search = programs.search
         if search.best is not None:

@@ -53,6 +53,9 @@ def anneal(
     ``grounded`` made minimal."""
     if topological_order(graph, grounded) is None:
         raise ValueError("the starting set leaves a cycle")
+    tails = np.repeat(np.arange(graph.size), np.diff(graph.out_start))
+    looped = np.zeros(graph.size, dtype=bool)  # a word that defines itself stays grounded
+    looped[tails[tails == graph.out_nodes]] = True
     random = np.random.default_rng(seed)
     best = drop_redundant(graph, grounded, random.permutation(np.flatnonzero(grounded)))
     state = best
@@ -61,7 +64,7 @@ def anneal(
         order = topological_order(graph, state)
         assert order is not None  # every stage ends with a grounding set
         state = _anneal(graph.out_start, graph.out_nodes, graph.in_start, graph.in_nodes,
-                        order, np.int64(moves // stages + (stage < moves % stages)),
+                        order, looped, np.int64(moves // stages + (stage < moves % stages)),
                         np.int64(random.integers(2**31)),
                         float(temperature * COOLING**stage))  # fmt: skip
         state = drop_redundant(graph, state, random.permutation(np.flatnonzero(state)))
@@ -87,11 +90,13 @@ def _anneal(
     in_start: np.ndarray,
     in_nodes: np.ndarray,
     order: np.ndarray,
+    looped: np.ndarray,
     moves: int,
     seed: int,
     temperature: float,
 ) -> np.ndarray:
-    """``moves`` moves at ``temperature`` from ``order``; the grounded words at the end."""
+    """``moves`` moves at ``temperature`` from ``order``; the grounded words at the end (the
+    ``looped`` ones never move)."""
     np.random.seed(seed)
     n = len(out_start) - 1
     head, tail = n, n + 1  # sentinels around the sequence
@@ -113,7 +118,7 @@ def _anneal(
     where = np.full(n, -1, dtype=np.int64)
     count = 0
     for v in range(n):
-        if not placed[v]:
+        if not placed[v] and not looped[v]:
             outside[count] = v
             where[v] = count
             count += 1

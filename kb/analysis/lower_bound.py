@@ -8,9 +8,10 @@ round's solution leaves unbroken (``kb.analysis.cycles``). A program over some o
 relaxation of the whole one, so every round's optimum, and the integer program's dual bound when
 it stops early, is a valid lower bound on the minimum.
 
-- **Linear rounds** (the default bound): the linear relaxation, solved by the dual simplex
-  method warm-started from the previous round; cycles are added that the words at 0.5 or more
-  leave. The optimum, rounded up, is the bound.
+- **Linear rounds**: the linear relaxation, solved by the dual simplex method warm-started
+  from the previous round; cycles are added that the words at 0.5 or more leave and that the
+  relaxation leaves short of one word in all (the others would change nothing). The optimum,
+  rounded up, is a bound; they tighten the pool before the integer rounds of ``exact``.
 - **Integer rounds** (``exact``): the integer program, warm-started from the best set known, to
   a node limit per round; cycles are added that its solution leaves. When a round is solved to
   optimality and its solution breaks every cycle, that solution is a minimum grounding set.
@@ -115,7 +116,9 @@ class CyclePrograms:
             x = np.asarray(self.highs.getSolution().col_value)
             self.search.linear_rounds += 1
             self._bound(self.highs.getInfo().objective_function_value)
-            if not self._add(cycles_left(self.graph, x >= 0.5, CYCLES_PER_ROUND)):
+            # Only the cycles the relaxation leaves short of one grounded word in all.
+            left = cycles_left(self.graph, x >= 0.5, CYCLES_PER_ROUND)
+            if not self._add([cycle for cycle in left if x[cycle].sum() < 1 - 1e-6]):
                 return
 
     def integer_rounds(self, rounds: int, nodes: int, gap: float, start: np.ndarray) -> None:

@@ -50,6 +50,10 @@ def budget_options(command: Callable[..., T]) -> Callable[..., T]:
                      show_default=True, help="Seed of the simulated annealing."),
         click.option("--moves", type=click.IntRange(min=0), default=DEFAULT_BUDGET.moves,
                      show_default=True, help="Simulated annealing moves (0: the greedy set)."),
+        click.option("--linear-rounds", type=click.IntRange(min=0), default=None,
+                     help="Linear relaxations solved first to tighten the bound's cycles "
+                     f"[default: {DEFAULT_BUDGET.linear_rounds}, "
+                     f"{Budget.exact().linear_rounds} with --exact]."),
         click.option("--rounds", type=click.IntRange(min=0), default=None,
                      help="Integer programs for the lower bound (0: none) [default: "
                      f"{DEFAULT_BUDGET.rounds}, {Budget.exact().rounds} with --exact]."),
@@ -64,7 +68,8 @@ def budget_options(command: Callable[..., T]) -> Callable[..., T]:
 
     def wrapper(**kwargs: object) -> T:
         exact = bool(kwargs.pop("exact"))
-        given = {key: kwargs.pop(key) for key in ("seed", "moves", "rounds", "nodes", "time_limit")}
+        keys = ("seed", "moves", "linear_rounds", "rounds", "nodes", "time_limit")
+        given = {key: kwargs.pop(key) for key in keys}
         given = {key: value for key, value in given.items() if value is not None}
         budget = Budget.exact(**given) if exact else Budget(**given)  # type: ignore[arg-type]
         return command(budget=budget, exact=exact, **kwargs)
