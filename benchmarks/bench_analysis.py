@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import subprocess
 import sys
@@ -76,9 +77,12 @@ def main() -> None:
     args = parser.parse_args()
     if not (args.wordnet_dir / "index.noun").is_file():
         sys.exit(f"no WordNet database in {args.wordnet_dir}: apt-get install -y wordnet-base")
+    print(f"load average at the start: {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     with tempfile.TemporaryDirectory() as temporary:
         work = args.workdir or Path(temporary)
         results = ablation(work, args) if args.ablation else bench(work, args)
+    print(f"load average at the end: {os.getloadavg()[0]:.1f} (wall times grow with it, CPU "
+          f"times and every count do not)")  # fmt: skip
     if args.out:
         args.out.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
         print(f"wrote {args.out}")
@@ -124,6 +128,13 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
         f"{grounding['size'] - grounding['lower_bound']:,}, proven minimum: "
         f"{grounding['optimal']})  targets (all senses): set <= 4,450, bound >= 4,000"
     )
+    if args.senses == "first" and args.exact:
+        verdict = "proven minimum" if grounding["optimal"] else f"gap {grounding['gap']:,}"
+        print(f"    target (first senses, --exact): proven minimum or the gap within 10 minutes: "
+              f"{verdict} in {analyze_seconds / 60:.1f} min wall, {analyze_cpu / 60:.1f} min "
+              f"CPU")  # fmt: skip
+    print(f"    {grounding['reduced_components']:,} strongly connected components after the "
+          f"rules, {grounding['components_solved_exactly']:,} solved to optimality")  # fmt: skip
     print(f"    greedy {grounding['greedy']:,} -> annealed {grounding['annealed']:,} -> "
           f"{grounding['redundant']:,} redundant words removed; bound by round "
           f"{grounding['bounds']}; safety stop hit: {grounding['hit_time_limit']}")  # fmt: skip

@@ -66,7 +66,7 @@ class Budget:
     """Seconds after which the bound's programs stop, whatever their budget (a safety stop)."""
 
     @classmethod
-    def exact(cls, time_limit: float | None = 600.0, **changes: object) -> Budget:
+    def exact(cls, time_limit: float | None = 540.0, **changes: object) -> Budget:
         """The budget of ``--exact``: integer programs to optimality, round after round."""
         return cls(**{"linear_rounds": 100, "rounds": 200, "nodes": 100_000, "gap": 0.0,
                       "time_limit": time_limit, **changes})  # type: ignore[arg-type]  # fmt: skip
@@ -244,9 +244,9 @@ def _solve(
         mask = anneal(graph, mask, moves=moves, seed=budget.seed, stages=budget.temperatures)
     annealed = int(mask.sum())
     search = BoundSearch()
-    if budget.rounds > 0:
-        if len(nodes) <= SMALL_COMPONENT:
-            budget = Budget.exact(time_limit=None)
+    if len(nodes) <= SMALL_COMPONENT and budget.rounds > 0:
+        budget = Budget.exact(time_limit=None)
+    if budget.rounds > 0 or budget.linear_rounds > 0:
         programs = CyclePrograms(graph, deadline=deadline)
         programs.linear_rounds(budget.linear_rounds)
         programs.integer_rounds(budget.rounds, budget.nodes, budget.gap, mask)
