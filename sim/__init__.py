@@ -10,12 +10,44 @@ physical outcome checked. A :class:`Simulator` keeps the robot loaded for many e
 ('push', 'pull', 'grasp', 'release')
 """
 
-from sim.episode import ActionRecord, Episode, Trajectory
-from sim.errors import MissingPackageError, SceneError, SimError, UnknownMotorProgramError
+from importlib import import_module
+from typing import TYPE_CHECKING
+
 from sim.names import MOTOR_PROGRAM_NAMES
-from sim.robots import ROBOTS
-from sim.run import Simulator, simulate
-from sim.scene import Region, Scene, SceneObject, Table, load_scene
+
+if TYPE_CHECKING:
+    from sim.episode import ActionRecord, Episode, Trajectory
+    from sim.errors import MissingPackageError, SceneError, SimError, UnknownMotorProgramError
+    from sim.robots import ROBOTS
+    from sim.run import Simulator, simulate
+    from sim.scene import Region, Scene, SceneObject, Table, load_scene
+
+_HOMES = {
+    "ActionRecord": "sim.episode",
+    "Episode": "sim.episode",
+    "Trajectory": "sim.episode",
+    "MissingPackageError": "sim.errors",
+    "SceneError": "sim.errors",
+    "SimError": "sim.errors",
+    "UnknownMotorProgramError": "sim.errors",
+    "ROBOTS": "sim.robots",
+    "Simulator": "sim.run",
+    "simulate": "sim.run",
+    "Region": "sim.scene",
+    "Scene": "sim.scene",
+    "SceneObject": "sim.scene",
+    "Table": "sim.scene",
+    "load_scene": "sim.scene",
+}
+"""Where each name lives: imported on first use, so ``from sim.names import ...`` (``kb validate``,
+``kb train``) loads none of the simulator."""
+
+
+def __getattr__(name: str) -> object:
+    if name not in _HOMES:
+        raise AttributeError(f"module 'sim' has no attribute {name!r}")
+    return getattr(import_module(_HOMES[name]), name)
+
 
 __all__ = [
     "MOTOR_PROGRAM_NAMES",

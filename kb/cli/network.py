@@ -26,7 +26,6 @@ from kb.cli.common import (
     quiet_option,
     word_argument,
 )
-from kb.cli.decide import perception_text
 from kb.knowledge import KnowledgeBase
 from kb.objects import load_catalogue
 from net import report
@@ -169,6 +168,8 @@ def train(
     )
     click.echo(report.train_text(summary) + "\n")
     if catalogue is not None:
+        from kb.cli.decide import perception_text  # it brings the robot's options: only here
+
         click.echo(perception_text(summary["perception"]) + "\n")
     written = "summary.json and figures" if figures else "summary.json"
     checkpoints = f"checkpoint{'s' * (len(seeds) != 1)}"
