@@ -125,7 +125,11 @@ def test_a_scene_names_a_catalogue_object(tmp_path):
     assert result.true.mass == 0.43 and result.decision == "REJECT"
 
 
-_BALL = "iCub's fingered hand cannot hold a ball yet, so it cannot weigh LIGHT_WHITE_BALL"
+_BALL = (
+    "at robot seed 1 iCub's descent drifts ~1 cm toward the thumb and its wrap pushes the 3.5 cm"
+    " LIGHT_WHITE_BALL out (seed 0 lifts it); a ball held in the wrap also trembles through"
+    " ACCEPT's STOP"
+)
 
 
 @pytest.mark.slow
