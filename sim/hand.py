@@ -65,6 +65,16 @@ POSES: dict[str, dict[str, float]] = {
         "index_proximal": 0.05, "index_distal": 0.05, "medium_proximal": 0.05,
         "medium_distal": 0.05, "pinky_proximal": 0.05, "pinky_distal": 0.05,
     },
+    # Open, the thumb beside the index in the palm's plane instead of opposed under it: the
+    # hand that comes down over a cube or can (sim.preshape's diagonal grasp). Its lowest point
+    # is 3.3 cm under the palm instead of 7, so that the arm reaches above an object close to
+    # the body (after PULL).
+    "approach": {
+        "metacarpus": 0.05, "thumb_rotation": -1.1, "thumb_proximal": 0.1,
+        "thumb_distal": 0.1, "index_adduction": 0.05,
+        "index_proximal": 0.05, "index_distal": 0.05, "medium_proximal": 0.05,
+        "medium_distal": 0.05, "pinky_proximal": 0.05, "pinky_distal": 0.05,
+    },
     # Everything flexed: around an object, the fingers and thumb stop on it and squeeze.
     "close": {
         "metacarpus": 0.85, "thumb_rotation": -1.1, "thumb_proximal": 1.3,

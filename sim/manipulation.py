@@ -17,8 +17,10 @@ from sim.outcome import Outcome, Program, perform, settle, table_check
 
 DISPLACEMENT = 0.05
 """m: PUSH must leave the object at least this much further from the robot, PULL nearer."""
-TRAVEL = 0.09
-"""m the hand travels beyond first contact when pushing or pulling."""
+TRAVEL = {1.0: 0.09, -1.0: 0.07}
+"""m the hand travels beyond first contact when pushing (1.0) or pulling (-1.0). Pulled, the
+object ends about 7 cm nearer: 2 cm nearer still, it would lie too close to the body for the
+arm to reach above it with the hand open, and a GRASP after the PULL (RECEIVE) would fail."""
 GAP = 0.02
 """m between the hand and the object before a push or pull starts."""
 CLEARANCE = 0.025
@@ -138,7 +140,7 @@ def _sweep(body: Embodiment, sign: float, name: str) -> list[JointMove]:
         high = table + 2 * half + body.extent(orientation, -UP) + CLEARANCE
         contact = centre - sign * radial * (half + lead)
         start = np.array([*(contact - sign * radial * GAP)[:2], low])
-        end = np.array([*(contact + sign * radial * TRAVEL)[:2], low])
+        end = np.array([*(contact + sign * radial * TRAVEL[sign])[:2], low])
         return [
             raise_hand(body, orientation),
             Step(
@@ -169,7 +171,7 @@ def _slide_held(body: Embodiment, sign: float, name: str) -> list[JointMove]:
                 [
                     Step("set the object on the table", (down, orientation),
                          until=world.object_on_table),
-                    Step("slide the object", (down + sign * radial * TRAVEL, turn)),
+                    Step("slide the object", (down + sign * radial * TRAVEL[sign], turn)),
                 ]
             )  # fmt: skip
         except Unreachable as error:

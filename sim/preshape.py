@@ -4,8 +4,11 @@ size, as iCub's actionPrimitives picks a hand sequence for what it is to grasp.
 The hand (:mod:`sim.hand`) closes its fingers toward the wrist and its thumb across the palm:
 thumb and fingers meet at right angles, not head on. Three grasps work with that:
 
-- **diagonal** (cubes and cylinders larger than ``SMALL``): the open hand comes down until the
-  palm touches the object's top and everything closes at once. A cube is turned by
+- **diagonal** (cubes and cylinders larger than ``SMALL``): the open hand comes down, its thumb
+  beside the index in the palm's plane (``approach`` in :data:`sim.hand.POSES`: the hand's
+  lowest point 3.3 cm under the palm instead of 7, so that the arm reaches above an object near
+  the body), until the palm touches the object's top; the thumb swings into opposition beside
+  the object, then everything closes. A cube is turned by
   ``OPPOSITION`` from the hand, so that thumb and fingers press on two opposite faces; a
   cylinder's flat base keeps it standing while the fingers push it onto the thumb.
 - **wrap** (every sphere, and any object of ``SMALL`` or less): the hand comes down with its
@@ -91,6 +94,11 @@ the thumb's: pressed by the full torque of three fingers, the thumb wall's motor
 limit, and their position servos slip and catch at up to 5 rad/s (the object held, but
 trembling in the hand and on the force sensor)."""
 
+DIAGONAL_SQUEEZE = 0.4
+"""N·m: the fingers' torque once the diagonal grasp has closed: with their full torque on a cube,
+a fingertip slipped and caught at up to 4 rad/s while the cube hung still in the hand (STOP);
+with ``SQUEEZE`` the 0.43 kg block slipped 1 cm down as the hand lifted it."""
+
 POWER_POINT = (0.036, -0.02)
 """m: where the centre of an object taken by the power grasp goes in the palm frame."""
 
@@ -131,8 +139,9 @@ def choose(shape: str, size: float) -> Grasp:
     ['diagonal', 'wrap', 'wrap', 'power']
     """
     if shape != "sphere" and size > SMALL:
-        return Grasp("diagonal", POSES["open"], POSES["open"], DIAGONAL_POINT, OPPOSITION, True,
-                     (("close the hand", POSES["close"]),))  # fmt: skip
+        closing = (("oppose the thumb", POSES["open"]), ("close the hand", POSES["close"]))
+        return Grasp("diagonal", POSES["approach"], POSES["open"], DIAGONAL_POINT, OPPOSITION,
+                     True, closing, DIAGONAL_SQUEEZE)  # fmt: skip
     wall = {**POSES["open"], **THUMB_WALL}
     flexed = {**POSES["close"], **THUMB_WALL}
     if WRAP_X + size / 2 > HOOK_REACH:

@@ -123,6 +123,26 @@ def test_tidy_up_holds_still_at_its_stop(seed):
     assert stop.achieved, stop.reason
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_the_open_hand_reaches_above_a_cube_pulled_near_the_body(seed):
+    """RECEIVE: with the thumb opposed under the open palm, the hand had to come down from so
+    high that the arm could not reach above the pulled cube (out of reach by 0.4-1 cm)."""
+    pull, grasp = simulate(["pull", "grasp"], seed=seed).actions
+    assert pull.achieved, pull.reason
+    assert grasp.achieved, grasp.reason
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [2])
+def test_the_fingers_hold_the_lifted_cube_still(seed):
+    """With the fingers' full torque on the cube, the thumb's motors were at their limit and a
+    fingertip slipped and caught at up to 4 rad/s during STOP."""
+    grasp, stop = simulate(["grasp", "stop"], seed=seed).actions
+    assert grasp.achieved, grasp.reason
+    assert stop.achieved, stop.reason
+
+
 def test_a_failing_stop_names_the_joint_and_its_speed(icub):
     world, body = icub
     body.targets[body.index["r_elbow"]] += 0.5  # the elbow is still on its way

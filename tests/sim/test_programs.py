@@ -44,34 +44,11 @@ def test_every_word_of_the_paper_runs_with_every_outcome_achieved(word, word_pla
     assert episode.achieved, _failures(episode)
 
 
-_OUT_OF_REACH = (
-    "iCub's fingered hand: after PULL the cube is too close to the body for the open hand to "
-    "come down over it (GRASP out of reach by 1.5-2.3 cm)"
-)
-_FINGER_CHATTER = (
-    "iCub's fingered hand: a finger holding the cube creeps or chatters on it "
-    "(STOP: a distal finger joint above 0.05 rad/s); which seeds do is chaotic in the contacts"
-)
-KNOWN_FAILURES = {
-    ("RECEIVE", 1, "icub"): _OUT_OF_REACH,
-    ("RECEIVE", 2, "icub"): _OUT_OF_REACH,
-    ("RECEIVE", 3, "icub"): _OUT_OF_REACH,
-    ("KEEP", 2, "icub"): _FINGER_CHATTER,
-    ("ACCEPT", 2, "icub"): _FINGER_CHATTER,
-    ("PICK", 2, "icub"): _FINGER_CHATTER,
-}
-"""Episodes that fail today, each with its cause; strict, so one that starts passing is noticed.
-Both are open defects of the fingered hand (issue 12), listed here rather than hidden."""
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("robot", ROBOTS.names())
 @pytest.mark.parametrize("seed", SEEDS)
 @pytest.mark.parametrize("word", WORDS)
-def test_every_word_runs_for_five_seeds_on_both_robots(word, seed, robot, word_plans, request):
-    if (word, seed, robot) in KNOWN_FAILURES:
-        reason = KNOWN_FAILURES[word, seed, robot]
-        request.applymarker(pytest.mark.xfail(strict=True, reason=reason))
+def test_every_word_runs_for_five_seeds_on_both_robots(word, seed, robot, word_plans):
     episode = simulate(word_plans[word], seed=seed, robot=robot)
     assert episode.achieved, _failures(episode)
 
