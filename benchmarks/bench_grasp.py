@@ -2,6 +2,7 @@
 
     python benchmarks/bench_grasp.py                      # 14 words x 100 seeds on iCub
     python benchmarks/bench_grasp.py --seeds 10 --words GIVE,PICK
+    python benchmarks/bench_grasp.py --first 30 --seeds 30   # seeds 30-59
     python benchmarks/bench_grasp.py --robot panda --seeds 5
     python benchmarks/bench_grasp.py --adversarial 20     # frictionless and 100 kg cubes only
 
@@ -55,7 +56,7 @@ def _rate(hits: int, total: int) -> str:
     return f"{100 * hits / total:5.1f} % ({hits}/{total})" if total else "  n/a"
 
 
-def words(robot: str, seeds: int, names: list[str] | None) -> None:
+def words(robot: str, seeds: int, names: list[str] | None, first: int = 0) -> None:
     base = kb.load()
     timed = Timed(robot)
     grasps = achieved = episodes = 0
@@ -64,7 +65,7 @@ def words(robot: str, seeds: int, names: list[str] | None) -> None:
     cpu = wall = simulated = 0.0
     for word in names or base.names:
         plan = [base[p].motor for p in base.expand(word).sequence]
-        for seed in range(seeds):
+        for seed in range(first, first + seeds):
             records, cpu_time, wall_time, sim_time = timed.run(plan, seed, Scene())
             cpu += cpu_time
             wall += wall_time
@@ -78,7 +79,7 @@ def words(robot: str, seeds: int, names: list[str] | None) -> None:
                 if not record.achieved:
                     reasons[f"{record.name}: {record.reason[:90]}"] += 1
         print(f"  {word}: done ({seeds} seeds)", flush=True)
-    print(f"{robot}, {seeds} seeds per word, {episodes} episodes")
+    print(f"{robot}, seeds {first}-{first + seeds - 1} per word, {episodes} episodes")
     print(f"  GRASP achieved       {_rate(grasped, grasps)}   target >= 95 %")
     print(f"  whole word achieved  {_rate(achieved, episodes)}")
     print(f"  real-time factor     {simulated / cpu:5.2f}x   target >= 3x (one core, CPU time)")
@@ -113,13 +114,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robot", choices=ROBOTS.names(), default="icub")
     parser.add_argument("--seeds", type=int, default=100)
+    parser.add_argument("--first", type=int, default=0, help="the first seed (default 0)")
     parser.add_argument("--words", help="comma-separated words (default: all 14)")
     parser.add_argument(
         "--adversarial", type=int, default=20, help="seeds for the frictionless and heavy cubes"
     )
     args = parser.parse_args()
     if args.seeds:
-        words(args.robot, args.seeds, args.words.split(",") if args.words else None)
+        words(args.robot, args.seeds, args.words.split(",") if args.words else None, args.first)
     if args.adversarial:
         adversarial(args.robot, args.adversarial)
 
