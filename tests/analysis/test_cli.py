@@ -192,3 +192,27 @@ def test_analyze_prints_at_most_twenty_indistinguishable_groups(runner, write):
     assert "... and 5 more groups" in warnings[-1]
     data = json.loads(runner.invoke(cli, ["analyze", str(path), "--format", "json"]).stdout)
     assert len(data["warnings"]) == 25
+
+
+def test_linear_rounds_alone_give_a_bound_the_rules_do_not(runner, tmp_path):
+    # A circle of 150 words, each defining the next three: no reduction rule applies, so without
+    # programs the bound is 0; the linear relaxation over the cycles gives one (at most the set).
+    size = 150
+    rows = "".join(" ".join(str((i + s) % size + 1) for s in (1, 2, 3)) + "\n" for i in range(size))
+    path = tmp_path / "circle.gr"
+    path.write_text(f"{size} {3 * size} 0\n{rows}", encoding="utf-8")
+
+    def grounding(*options: str) -> dict:
+        result = runner.invoke(cli, ["analyze", "--dictionary", str(path), "--format", "json",
+                                     "--quiet", "--rounds", "0", *options])  # fmt: skip
+        assert result.exit_code == 0, result.output
+        return json.loads(result.stdout)["grounding_set"]
+
+    without = grounding()
+    assert without["lower_bound"] == 0 and without["bounds"] == []
+    linear = grounding("--linear-rounds", "20")
+    assert linear["budget"]["linear_rounds"] == 20 and linear["rounds"] == 0
+    assert linear["reduced_components"] == 1 and linear["components_solved_exactly"] == 0
+    assert 0 < linear["bounds"][0] <= linear["lower_bound"] <= linear["size"]
+    assert linear["bounds"] == sorted(linear["bounds"])  # each round's bound is kept or raised
+    assert linear["words"] == without["words"]  # the bound's programs leave the set alone
