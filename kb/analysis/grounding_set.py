@@ -216,12 +216,12 @@ class _Part:
 
 def _components(graph: ShrinkingGraph) -> list[list[int]]:
     """The strongly connected components of ``graph`` (no edge joins two after the rules), each
-    in node order, in the order of their first nodes."""
+    in node order, smallest first (so the safety stop never ends a small one's exact solve)."""
     labels = graph.component_labels()
     groups: dict[int, list[int]] = {}
     for v in sorted(graph.succ):
         groups.setdefault(labels[v], []).append(v)
-    return list(groups.values())
+    return sorted(groups.values(), key=len)
 
 
 def _solve(
@@ -245,7 +245,7 @@ def _solve(
     annealed = int(mask.sum())
     search = BoundSearch()
     if len(nodes) <= SMALL_COMPONENT and budget.rounds > 0:
-        budget = Budget.exact(time_limit=None)
+        budget, deadline = Budget.exact(time_limit=None), None  # a few words: no safety stop
     if budget.rounds > 0 or budget.linear_rounds > 0:
         programs = CyclePrograms(graph, deadline=deadline)
         programs.linear_rounds(budget.linear_rounds)
