@@ -4,11 +4,12 @@ size, as iCub's actionPrimitives picks a hand sequence for what it is to grasp.
 The hand (:mod:`sim.hand`) closes its fingers toward the wrist and its thumb across the palm:
 thumb and fingers meet at right angles, not head on. Three grasps work with that:
 
-- **diagonal** (cubes and cylinders larger than ``SMALL``): the open hand comes down, its thumb
-  beside the index in the palm's plane (``approach`` in :data:`sim.hand.POSES`: the hand's
-  lowest point 3.3 cm under the palm instead of 7, so that the arm reaches above an object near
-  the body), until the palm touches the object's top; the thumb swings into opposition beside
-  the object, then everything closes. A cube is turned by
+- **diagonal** (cubes and cylinders larger than ``SMALL``): the open hand comes down until the
+  palm touches the object's top. Over a cube the thumb lies beside the index in the palm's
+  plane as it comes down (``approach`` in :data:`sim.hand.POSES`: the hand's lowest point
+  3.3 cm under the palm instead of 7, so that the arm reaches above a cube near the body),
+  swings into opposition beside it, then everything closes and the fingers hold with
+  ``DIAGONAL_SQUEEZE``; over a can everything closes at once at full torque. A cube is turned by
   ``OPPOSITION`` from the hand, so that thumb and fingers press on two opposite faces; a
   cylinder's flat base keeps it standing while the fingers push it onto the thumb.
 - **wrap** (every sphere, and any object of ``SMALL`` or less): the hand comes down with its
@@ -139,6 +140,9 @@ def choose(shape: str, size: float) -> Grasp:
     ['diagonal', 'wrap', 'wrap', 'power']
     """
     if shape != "sphere" and size > SMALL:
+        if shape != "cube":  # a can: the open hand closes at once, at full torque
+            return Grasp("diagonal", POSES["open"], POSES["open"], DIAGONAL_POINT, OPPOSITION,
+                         True, (("close the hand", POSES["close"]),))  # fmt: skip
         closing = (("oppose the thumb", POSES["open"]), ("close the hand", POSES["close"]))
         return Grasp("diagonal", POSES["approach"], POSES["open"], DIAGONAL_POINT, OPPOSITION,
                      True, closing, DIAGONAL_SQUEEZE)  # fmt: skip
