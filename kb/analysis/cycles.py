@@ -6,10 +6,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from groundwork.jit import JIT
 from kb.analysis.ordering import Csr
 from kb.analysis.reduction import component_labels
-
-_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
 
 def cycles_left(graph: Csr, grounded: np.ndarray, limit: int) -> list[np.ndarray]:
@@ -42,7 +41,7 @@ def cycles_left(graph: Csr, grounded: np.ndarray, limit: int) -> list[np.ndarray
     return np.split(nodes, np.cumsum(lengths)[:-1]) if len(lengths) else []
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _cycles_left(
     out_start: np.ndarray,
     out_nodes: np.ndarray,

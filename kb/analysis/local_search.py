@@ -27,9 +27,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from groundwork.jit import JIT
 from kb.analysis.ordering import Csr, drop_redundant, topological_order
-
-_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
 INITIAL_TEMPERATURE = 0.6
 COOLING = 0.99
@@ -73,7 +72,7 @@ def anneal(
     return best
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _relabel(label: np.ndarray, following: np.ndarray, head: int) -> None:
     at = head
     value = 0.0
@@ -83,7 +82,7 @@ def _relabel(label: np.ndarray, following: np.ndarray, head: int) -> None:
         at = following[at]
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _anneal(
     out_start: np.ndarray,
     out_nodes: np.ndarray,

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+from groundwork.jit import JIT
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,7 @@ def topological_order(graph: Csr, grounded: np.ndarray) -> np.ndarray | None:
     return None if len(order) < graph.size - int(grounded.sum()) else order
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _topological_order(
     out_start: np.ndarray,
     out_nodes: np.ndarray,
@@ -101,7 +101,7 @@ def drop_redundant(graph: Csr, grounded: np.ndarray, tried: np.ndarray) -> np.nd
     return kept
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _drop_redundant(
     out_start: np.ndarray,
     out_nodes: np.ndarray,
