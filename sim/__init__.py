@@ -44,9 +44,15 @@ _HOMES = {
 
 
 def __getattr__(name: str) -> object:
-    if name not in _HOMES:
-        raise AttributeError(f"module 'sim' has no attribute {name!r}")
-    return getattr(import_module(_HOMES[name]), name)
+    """A name of ``_HOMES`` from its module, or a submodule (``sim.run``), imported now."""
+    if name in _HOMES:
+        return getattr(import_module(_HOMES[name]), name)
+    try:
+        return import_module(f"sim.{name}")
+    except ModuleNotFoundError as error:
+        if error.name != f"sim.{name}":
+            raise
+        raise AttributeError(f"module 'sim' has no attribute {name!r}") from None
 
 
 __all__ = [
