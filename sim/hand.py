@@ -192,12 +192,6 @@ class Hand:
         """Whether every hand joint is within ``AT_POSE`` of ``pose`` (measured)."""
         return bool(np.abs(self.error(pose)).max() <= AT_POSE)
 
-    def worst_joint(self, pose: str) -> tuple[str, float]:
-        """The hand joint farthest from ``pose`` and how far (rad)."""
-        error = self.error(pose)
-        worst = int(np.abs(error).argmax())
-        return self.body.names[int(self.joints[worst])], float(error[worst])
-
     def grip(self) -> Grip:
         """The hand's contacts with the object, measured now."""
         world = self.body.world

@@ -57,16 +57,13 @@ def test_a_closed_fist_touching_the_side_of_the_object_does_not_hold_it(icub):
 
 
 @pytest.mark.slow
-def test_a_frictionless_cube_cannot_be_grasped():
-    episode = simulate(["grasp"], scene=Scene(object=SceneObject(friction=0.0)))
-    (grasp,) = episode.actions
-    assert not grasp.achieved
-    assert "grasp:" in grasp.reason
-
-
-@pytest.mark.slow
-def test_a_hundred_kilogram_cube_cannot_be_lifted():
-    episode = simulate(["grasp"], scene=Scene(object=SceneObject(mass=100.0)))
+@pytest.mark.parametrize(
+    "cube",
+    [SceneObject(friction=0.0), SceneObject(mass=100.0)],
+    ids=["frictionless", "a hundred kilograms"],
+)
+def test_a_cube_the_fingers_cannot_hold_is_not_grasped(cube):
+    episode = simulate(["grasp"], scene=Scene(object=cube))
     (grasp,) = episode.actions
     assert not grasp.achieved
     assert "grasp:" in grasp.reason
