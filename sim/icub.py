@@ -1,9 +1,9 @@
 """The iCub, seated at the table: the full-body ``iCubGazeboV2_7`` of ``icub-models``.
 
-Loaded with its fixed links merged (20 joints: torso, neck, two 7-joint arms), a fixed base at
-the pelvis, the legs frozen bent as if seated on a stool, out of collisions
-(:data:`sim.assets.SEATED`). The right arm
-acts; inverse kinematics moves it with the torso (torso joints weighed to move little).
+Loaded with its fixed links merged (31 joints: torso, neck, two 7-joint arms, the 11 of the
+hand), a fixed base at the pelvis, the legs frozen bent as if seated on a stool, out of
+collisions (:data:`sim.assets.SEATED`). The right arm acts; inverse kinematics moves it with
+the torso (torso joints weighed to move little).
 
 The right hand is the fingered ``left_hand_mk3`` of ``icub-models``, mirrored and grafted
 (:mod:`sim.assets`, :mod:`sim.hand`): it opens, pre-shapes and closes in joint space and holds
@@ -88,10 +88,14 @@ class ICub(Embodiment):
             raise SimError(f"iCub has no hand {hand!r}; choose from {', '.join(HANDS)}")
         self.self_collision = self_collision
         self.hand_kind = hand
-        self.magnet = hand == "magnet"
         self.grip: int | None = None
         super().__init__(world)
         self.hand = Hand(self)
+
+    @property
+    def magnet(self) -> bool:
+        """Whether closing the hand also fixes a touched object to the palm (``hand="magnet"``)."""
+        return self.hand_kind == "magnet"
 
     def _flags(self) -> int:
         flags = self.client.URDF_MERGE_FIXED_LINKS
