@@ -32,8 +32,9 @@ from pathlib import Path
 
 import kb
 from groundwork.files import write_text
+from groundwork.native import native_output_silenced
 from sim import assets
-from sim.physics import connect, native_output_silenced
+from sim.physics import connect
 from sim.robots import ROBOTS
 from sim.run import Simulator
 

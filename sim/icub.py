@@ -19,6 +19,7 @@ from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 
+from groundwork.native import native_output_silenced
 from sim.assets import DH_IN_PARENT, prepared_icub_urdf
 from sim.embodiment import Embodiment
 from sim.errors import SimError
@@ -26,7 +27,6 @@ from sim.face import Face
 from sim.hand import FINGER_TORQUE, FINGERS, GRIP_PRELOAD, HANDS, POSES, Hand, joint_name
 from sim.kinematics import Kinematics, Pose
 from sim.motion import Instant, Motion
-from sim.physics import native_output_silenced
 from sim.preshape import grasp_for
 from sim.scene import Scene
 from sim.world import World

@@ -14,7 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from sim.physics import connect, native_output_silenced
+from groundwork.native import native_output_silenced
+from sim.physics import connect
 from sim.scene import Scene
 from sim.world import build_object, build_table
 

@@ -12,12 +12,13 @@ from collections.abc import Callable
 
 import numpy as np
 
+from groundwork.native import native_output_silenced
 from sim.embodiment import Embodiment
 from sim.errors import SimError
 from sim.face import Face
 from sim.kinematics import Kinematics, Pose
 from sim.motion import JointMove, Motion
-from sim.physics import import_pybullet, native_output_silenced
+from sim.physics import import_pybullet
 from sim.world import World
 
 BASE = (-0.22, -0.13)

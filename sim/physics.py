@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Iterator
-from contextlib import contextmanager
 from types import ModuleType
 from typing import Any
 
+from groundwork.native import native_output_silenced
 from sim.errors import DisplayError, MissingPackageError
 
 TIMESTEP = 1.0 / 240.0
@@ -31,30 +30,6 @@ def import_pybullet() -> ModuleType:
     except ImportError:
         raise MissingPackageError("pybullet", "the robot simulation") from None
     return pybullet
-
-
-@contextmanager
-def native_output_silenced(streams: tuple[int, ...] = (1,)) -> Iterator[None]:
-    """Silence what PyBullet's C code prints on the given file descriptors (1: stdout, where
-    its URDF loader reports every merged link, so that ``--format json`` output stays clean;
-    2: stderr). Python's own streams are flushed first and untouched otherwise."""
-    sys.stdout.flush()
-    sys.stderr.flush()
-    saved: list[tuple[int, int]] = []
-    try:
-        for fd in streams:
-            saved.append((fd, os.dup(fd)))
-    except OSError:  # no such descriptor (an embedded interpreter): nothing to hide
-        pass
-    try:
-        with open(os.devnull, "w") as devnull:
-            for fd, _ in saved:
-                os.dup2(devnull.fileno(), fd)
-            yield
-    finally:
-        for fd, copy in saved:
-            os.dup2(copy, fd)
-            os.close(copy)
 
 
 def connect(gui: bool = False) -> Any:

@@ -32,14 +32,13 @@ valid and is kept; an interrupted linear program's objective is not, and is drop
 from __future__ import annotations
 
 import math
-import os
-import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from groundwork.native import native_output_silenced
 from kb.analysis.cycles import cycles_left, fractional_cycles
 from kb.analysis.ordering import Csr
 
@@ -75,15 +74,8 @@ def _quiet_highs() -> Any:
     corrupt ``--format json``, so descriptor 1 points at the null device meanwhile."""
     import highspy
 
-    sys.stdout.flush()
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-            highs = highspy.Highs()
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+    with native_output_silenced():
+        highs = highspy.Highs()
     highs.setOptionValue("output_flag", False)
     return highs
 
