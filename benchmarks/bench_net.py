@@ -27,7 +27,8 @@ curriculum (target < 1 s), 100 seeds batched (target < 20 s), and the cost of an
 against the 2011 kernel's and a plain per-sample torch loop of the same network (``RecurrentNet``,
 teacher-forced, ``optim.SGD``), all in the same run. ``--part command`` times ``kb train
 --seeds 1`` as a user runs it, a whole process (target <= 1 s), beside the bare
-``python -c "import kb"`` of the same run, and its first run with an empty cache. ``--part
+``python -c "import kb"`` of the same run, its first run with an empty cache, and ``kb cache
+warm`` into an empty cache (the README's install line) followed by a first run. ``--part
 workers`` times 1,000 seeds in one process and in two (issue 14: <= 10 s). On a machine shared
 with other work, every figure is the minimum of ``--repeat`` runs; the load average is printed
 and recorded. ``--compare OLD.json`` prints every figure of an earlier ``--json`` (the code
@@ -308,6 +309,13 @@ def command_part(repeat: int) -> dict[str, object]:
         with tempfile.TemporaryDirectory() as cache:
             return train(os.environ | {"GROUNDWORK_CACHE": cache})
 
+    def installed() -> tuple[float, float, float, float]:
+        """``kb cache warm`` into an empty cache (as the README's install line), then the
+        first ``kb train --seeds 1``."""
+        with tempfile.TemporaryDirectory() as cache:
+            env = os.environ | {"GROUNDWORK_CACHE": cache}
+            return *run([command, "cache", "warm", "-q"], env), *train(env)
+
     def least(work, times: int) -> tuple[float, float]:
         runs = [work() for _ in range(times)]
         return min(wall for wall, _ in runs), min(cpu for _, cpu in runs)
@@ -316,9 +324,12 @@ def command_part(repeat: int) -> dict[str, object]:
     seconds, cpu = least(train, repeat)
     floor, floor_cpu = least(lambda: run([sys.executable, "-c", "import kb"]), repeat)
     first, first_cpu = least(cold, 1)
+    warm, warm_cpu, after, after_cpu = installed()
     rows = [
         ["kb train --seeds 1: s", f"{seconds:.2f}", f"{cpu:.2f}", "<= 1", f"{floor:.2f}"],
         ["the same, first run (empty cache): s", f"{first:.2f}", f"{first_cpu:.2f}", "—", "—"],
+        ["kb cache warm, empty cache: s", f"{warm:.2f}", f"{warm_cpu:.2f}", "—", "—"],
+        ["then the first kb train --seeds 1: s", f"{after:.2f}", f"{after_cpu:.2f}", "<= 1", "—"],
         ["python -c 'import kb' alone: s", f"{floor:.2f}", f"{floor_cpu:.2f}", "—", "—"],
     ]
     print("\n## kb train --seeds 1, a whole process\n")
@@ -330,6 +341,10 @@ def command_part(repeat: int) -> dict[str, object]:
         "import_kb_cpu_seconds": floor_cpu,
         "first_run_seconds": first,
         "first_run_cpu_seconds": first_cpu,
+        "cache_warm_seconds": warm,
+        "cache_warm_cpu_seconds": warm_cpu,
+        "first_run_after_warm_seconds": after,
+        "first_run_after_warm_cpu_seconds": after_cpu,
     }
 
 

@@ -15,7 +15,9 @@ Import this module before decorating a kernel and decorate with ``JIT``:
   (``net.kernel``) is unrolled before the loop vectoriser sees it, and only this pass then
   puts it in SIMD registers. It does the same IEEE operations in the same order (no
   reassociation without fast-math), so no result changes;
-- a kernel may declare its array arguments unaliased (``NOALIAS``).
+- a kernel may declare its array arguments unaliased (``NOALIAS``);
+- ``cached`` tells whether a kernel's compiled code is in the cache for this machine, so a
+  caller can say that a first run compiles before it does.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import sys
 
 import numba
 from numba.core.cpu import CPUTargetOptions
+from numba.core.dispatcher import Dispatcher
 from numba.core.options import TargetOptions
 
 from groundwork.cache import cache_dir
@@ -45,6 +48,21 @@ if "NUMBA_SLP_VECTORIZE" not in os.environ:  # read when numba first compiles, n
 
 if not numba.config.CACHE_DIR:
     numba.config.CACHE_DIR = str(cache_dir() / "numba")
+
+
+def cached(kernel: Dispatcher) -> bool:
+    """Whether numba's cache holds ``kernel`` (some signature of it) compiled from its current
+    source for this CPU and numba, so that its first call loads rather than compiles.
+
+    It reads numba's index of the kernel the way numba does before compiling (numba has no
+    public call for it); if numba's cache changes shape, the answer is "not cached"."""
+    try:
+        cache = kernel._cache
+        index = cache._cache_file._load_index()
+        wanted = cache._index_key(None, kernel.targetctx.codegen())[1:]
+    except Exception:  # numba's internals moved: assume the worst
+        return False
+    return any(key[1:] == wanted for key in index)
 
 
 def _load_array_support() -> None:

@@ -27,6 +27,7 @@ from net.config import TrainingConfig
 from net.presentation import Sweeps
 
 if TYPE_CHECKING:
+    from numba.core.dispatcher import Dispatcher
     from torch import nn
 
 ARCHITECTURES = Registry(
@@ -189,6 +190,18 @@ class Architecture(ABC):
     defaults: ClassVar[dict[str, object]] = {}
     """Settings of ``TrainingConfig`` this architecture trains best with, used where the
     config does not give them."""
+    batch_sizes: ClassVar[tuple[int, ...]] = (1,)
+    """Batch sizes that between them call every compiled variant of the kernels (one a lane
+    width), which ``net.compiled.warm`` compiles ahead."""
+    compile_seconds: ClassVar[float] = 0.0
+    """About how long compiling the kernels a batch needs takes (CPU seconds on a 2020s core,
+    ``benchmarks/bench_net.py --part command``), for a caller to say how long a first run
+    waits."""
+
+    def kernels(self, n_networks: int) -> tuple[Dispatcher, ...]:
+        """The compiled kernels training a batch of ``n_networks`` calls (none by default: an
+        architecture in plain numpy or torch)."""
+        return ()
 
     @abstractmethod
     def check(self, base: KnowledgeBase, config: TrainingConfig) -> None:

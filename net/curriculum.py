@@ -117,7 +117,7 @@ def _in_processes(
     as each process finishes its share."""
     from concurrent.futures import ProcessPoolExecutor
 
-    shares = [list(map(int, share)) for share in np.array_split(list(seeds), workers) if len(share)]
+    shares = worker_shares(seeds, workers)
     total = len(base.levels) * config.iterations
     with ProcessPoolExecutor(len(shares)) as pool:
         futures = [pool.submit(train, base, config, share) for share in shares]
@@ -127,6 +127,17 @@ def _in_processes(
             if progress:
                 progress(round(total * len(share) / len(seeds)))
     return TrainingRun.join(runs)
+
+
+def worker_shares(seeds: Sequence[int], workers: int) -> list[list[int]]:
+    """The seeds each of ``workers`` processes trains, in order (one process: all of them).
+
+    >>> worker_shares(range(5), 2)
+    [[0, 1, 2], [3, 4]]
+    """
+    if workers <= 1 or len(seeds) <= 1:
+        return [list(seeds)]
+    return [list(map(int, share)) for share in np.array_split(list(seeds), workers) if len(share)]
 
 
 def _presentations(config: TrainingConfig, patterns: int, iterations: int | None = None) -> int:

@@ -237,6 +237,11 @@ def train(
     _TRAIN[state[5].shape[3]](arrays)
 
 
+def compiled_train(n_networks: int) -> Callable[[tuple], None]:
+    """The compiled ``train`` a batch of ``n_networks`` calls (its width's)."""
+    return _TRAIN[lanes(n_networks)]
+
+
 def _train(width: int) -> Callable[[tuple], None]:
     """``train`` compiled for blocks of ``width`` networks (a constant of the compiled code),
     so a process compiles or loads only the widths it uses."""

@@ -9,15 +9,18 @@ description's words (``net.transfer``, ``config.combine``).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 from kb.knowledge import KnowledgeBase, Level
+from net import kernel
 from net.architecture import Architecture, Batch, LevelTargets, Patterns
 from net.config import TrainingConfig
 from net.engine import Networks, active_in_order
 from net.transfer import level_patterns
 
 if TYPE_CHECKING:
+    from numba.core.dispatcher import Dispatcher
+
     from net.model import GroundedNet
 
 
@@ -26,6 +29,12 @@ class MLP(Architecture):
 
     name = "mlp"
     version = 1
+    batch_sizes: ClassVar[tuple[int, ...]] = kernel.WIDTHS
+    compile_seconds: ClassVar[float] = 7.0
+
+    def kernels(self, n_networks: int) -> tuple[Dispatcher, ...]:
+        train = kernel.compiled_train(n_networks)
+        return (train, kernel.probe, kernel.activations, kernel.catch_up)
 
     def check(self, base: KnowledgeBase, config: TrainingConfig) -> None:
         """Any lexicon fits: the outputs are a set, however long the expansions are."""

@@ -29,6 +29,8 @@ from net.errors import ConfigError
 from net.fidelity import sequence_lengths
 
 if TYPE_CHECKING:
+    from numba.core.dispatcher import Dispatcher
+
     from net.recurrent_model import RecurrentNet
 
 
@@ -41,6 +43,11 @@ class Recurrent(Architecture):
     """Measured over seeds 0-7 of the paper's lexicon (docs/network.md): with the 2011
     network's 8 hidden units, learning rate 0.2 and no rehearsal, every earlier level is
     forgotten; with these, 98 % of the words' sequences are exact at the end."""
+    compile_seconds: ClassVar[float] = 4.0
+
+    def kernels(self, n_networks: int) -> tuple[Dispatcher, ...]:
+        rk = recurrent_kernel
+        return (rk.train, rk.probe, rk.outputs, rk.catch_up)
 
     def check(self, base: KnowledgeBase, config: TrainingConfig) -> None:
         """A word whose expansion is longer than ``config.max_length`` cannot be produced, and

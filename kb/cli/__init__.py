@@ -35,6 +35,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     ),
     "ground": ("kb.cli.analysis:ground", "Write a dictionary as a lexicon on a grounding set."),
     "import": ("kb.cli.analysis:import_lexicon", "Build a dictionary lexicon (WordNet, a table)."),
+    "cache": ("kb.cli.cache:cache", "Compile the network's kernels ahead, into the user's cache."),
     "schema": ("kb.cli.schema:schema", "The JSON Schema of lexicon, scene or config files."),
 }
 """Subcommand name -> (``module:attribute`` of its click command, the line ``kb --help`` shows)."""

@@ -7,7 +7,7 @@ This module is imported only when one of these commands runs, so it may import t
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Literal, TypeVar, get_args, get_origin
@@ -156,7 +156,7 @@ def train(
         figures=figures,
         objects=catalogue,
         workers=workers,
-        meter=_meter(quiet),
+        meter=_meter(quiet, {"": config}, workers),
     )
     summary = result.summary
     if output_format == "json":
@@ -317,7 +317,7 @@ def replicate(
         presentation=presentation,
         restarts=restarts,
         force=force,
-        meter=_meter(quiet),
+        meter=_meter(quiet, workflows.replication_setups(model, presentation)),
     )
     if output_format == "json":
         echo_json(result.summaries)
@@ -372,15 +372,35 @@ def _replicate_readings(
     click.echo(f"\n{result.seconds:.1f} s; wrote readings.md and readings.json to {out}")
 
 
-def _meter(quiet: bool) -> workflows.Meter:
-    """Progress bars on stderr (none when quiet or not a terminal) for the workflows."""
+def _meter(
+    quiet: bool, configs: Mapping[str, net.TrainingConfig] | None = None, workers: int = 1
+) -> workflows.Meter:
+    """Progress bars on stderr (none when quiet or not a terminal) for the workflows; before a
+    run of one of ``configs`` (by the workflow's label) whose kernels are not compiled yet, one
+    line saying that it compiles them, and where."""
 
     @contextmanager
     def meter(label: str, iterations: int, n_seeds: int) -> Iterator[Progress]:
+        config = (configs or {}).get(label)
+        if config is not None and not quiet and sys.stderr.isatty():
+            _say_compiling(config, n_seeds, workers)
         with _bar(iterations, n_seeds, quiet, label) as bar:
             yield bar.update
 
     return meter
+
+
+def _say_compiling(config: net.TrainingConfig, n_seeds: int, workers: int) -> None:
+    from net import compiled
+    from net.architecture import architecture
+
+    if not compiled.ready(config, n_seeds, workers):
+        seconds = architecture(config.model).compile_seconds
+        click.echo(
+            f"compiling the {config.model} network's kernels, once (~{seconds:.0f} s), into "
+            f"{compiled.cache_path()} ('kb cache warm' compiles every one ahead)",
+            err=True,
+        )
 
 
 def _bar(iterations: int, n_seeds: int, quiet: bool, label: str = "") -> tqdm:

@@ -38,3 +38,28 @@ def test_the_cache_is_outside_the_source_tree():
     cache = Path(numba.config.CACHE_DIR).resolve()
     assert groundwork.jit.JIT["cache"] is True
     assert not cache.is_relative_to(ROOT), cache
+
+
+def test_cached_tells_a_compiled_kernel_from_one_never_compiled(tmp_path, monkeypatch):
+    import sys
+
+    from numba import njit
+
+    import kb
+    import net
+    from net import compiled, kernel
+
+    net.train(kb.load(), net.TrainingConfig(iterations=2), seeds=[0])  # compiles or loads
+    assert groundwork.jit.cached(kernel.compiled_train(1))
+    assert compiled.ready(net.TrainingConfig(), 1)
+
+    module = tmp_path / "fresh_kernel.py"  # a kernel nobody compiled: its own source file
+    module.write_text("def twice(x):\n    return 2 * x\n", encoding="utf-8")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    import fresh_kernel
+
+    fresh = njit(**groundwork.jit.JIT)(fresh_kernel.twice)
+    assert not groundwork.jit.cached(fresh)
+    assert fresh(3) == 6
+    assert groundwork.jit.cached(fresh)
+    sys.modules.pop("fresh_kernel")

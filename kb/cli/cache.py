@@ -1,0 +1,46 @@
+"""``kb cache``: the compiled kernels in the user's cache."""
+
+from __future__ import annotations
+
+import sys
+
+import click
+
+from kb.cli.common import quiet_option
+
+
+@click.group()
+def cache() -> None:
+    """The compiled network kernels in the user's cache (never in the source tree)."""
+
+
+@cache.command()
+@quiet_option
+def warm(quiet: bool) -> None:
+    """Compile every kernel of every network architecture now, so that no later run waits.
+
+    numba compiles a kernel at its first call, for this CPU, into the user's cache; the
+    README's install line runs this once. Run it again after an update of groundwork or numba
+    (it is quick when nothing changed).
+    """
+    from net import compiled
+
+    def starting(architecture: str, networks: int) -> None:
+        if not quiet and sys.stderr.isatty():
+            click.echo(f"{architecture}: {networks} network{'s' * (networks > 1)}…", err=True)
+
+    done = compiled.warm(starting=starting)
+    seconds = sum(step.seconds for step in done)
+    made = sorted({step.architecture for step in done if step.compiled})
+    what = f"compiled the kernels of {', '.join(made)}" if made else "every kernel was compiled"
+    if not made:
+        what += " already"
+    click.echo(f"{what} ({seconds:.1f} s), in {compiled.cache_path()}")
+
+
+@cache.command()
+def path() -> None:
+    """Print the directory of the compiled kernels."""
+    from net import compiled
+
+    click.echo(compiled.cache_path())
