@@ -55,6 +55,10 @@ pressing on the object, and follows it that far if it slips. With 0.03 the diago
 a slipping 0.43 kg cube go as the hand lifted it; the wrap, which cages the object, holds
 with less (:data:`sim.preshape.WRAP_PRELOAD`)."""
 
+ROLLING_SHAPES = ("sphere",)
+"""The objects that roll on the table, which get no friction anchor of their own
+(:meth:`Hand.prepare_object`)."""
+
 AT_POSE = 0.08
 """rad: a finger joint this close to its pose's target counts as there."""
 
@@ -160,6 +164,7 @@ class Hand:
         # Friction anchors: each contact's friction also corrects the drift of its contact point,
         # so a squeezed object sticks. Without them the fingers pressing on the object slip and
         # catch again every few steps and chatter at up to 6 rad/s (with: below 0.001 rad/s).
+        # A contact is anchored when either body is: every contact of the hand with the object.
         for link in (*self.all_links(), *self.palm_links()):
             self.client.changeDynamics(
                 body.body, link, lateralFriction=FINGER_FRICTION, frictionAnchor=1
@@ -167,9 +172,21 @@ class Hand:
         self.prepare_object()
 
     def prepare_object(self) -> None:
-        """Give the world's object (if any) its friction anchor too (call for a new object)."""
-        if self.body.world.object is not None:
-            self.client.changeDynamics(self.body.world.object, -1, frictionAnchor=1)
+        """Give the world's object (if any) its friction anchor too (call for a new object),
+        unless it rolls (:data:`ROLLING_SHAPES`).
+
+        The object's own anchor adds only its contacts with the table and the floor (the
+        hand's are anchored by the hand). An anchor pins where a contact's friction acts, and
+        a rolling contact's point must move: a ball rolling on an anchored table at 2 cm/s was
+        pulled back toward where it touched first and rolled on for seconds (with no rolling
+        friction it sped up, to 15 cm/s), where an unanchored one stops within 0.5 s. Balls
+        released on the table rolled on and failed RELEASE's "at rest" check.
+        """
+        world = self.body.world
+        if world.object is None or world.scene.object is None:
+            return
+        if world.scene.object.shape not in ROLLING_SHAPES:
+            self.client.changeDynamics(world.object, -1, frictionAnchor=1)
 
     def palm_links(self) -> tuple[int, ...]:
         """The palm (the link the fingers hang from)."""

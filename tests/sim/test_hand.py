@@ -6,7 +6,7 @@ import pytest
 
 from sim import Scene, SceneObject, simulate
 from sim.icub import ICub
-from sim.outcome import settle, table_check
+from sim.outcome import REST_SPEED, object_speed, settle, table_check
 from sim.queue import ActionQueue
 from sim.scene_ranges import SceneRanges
 from sim.world import World
@@ -98,6 +98,31 @@ def test_an_object_still_rolling_is_judged_only_once_at_rest_or_timed_out(icub):
     # A cube slides to a stop on the table: at rest, and judged after it stopped.
     assert finished.value.value is None
     assert world.object_speed() < 0.01
+
+
+def test_a_ball_rolling_on_the_table_beside_icub_comes_to_rest_within_the_timeout():
+    # A ball let go on the table rolls off at a few cm/s; the table's rolling friction must
+    # stop it (with a friction anchor of its own, the contact fed it and it rolled on).
+    scene = Scene(object=SceneObject(shape="sphere", size=0.035, mass=0.17))
+    world = World(scene, (0.26, -0.13))
+    body = ICub(world)
+    try:
+        speed, radius = 0.05, 0.0175
+        world.client.resetBaseVelocity(world.object, (speed, 0.0, 0.0), (0.0, speed / radius, 0.0))
+        program = settle(world)
+        motion = next(program)
+        elapsed = 0.0
+        while (result := motion.tick(body, elapsed)) is None and elapsed < motion.timeout:
+            body.apply()
+            world.step()
+            elapsed += 1 / 240
+        with pytest.raises(StopIteration) as finished:
+            program.send(result)
+        assert finished.value.value is None, finished.value.value
+        assert object_speed(world) < REST_SPEED and table_check(world) is None
+    finally:
+        body.close()
+        world.close()
 
 
 def test_an_object_on_the_floor_fails_release(icub):
