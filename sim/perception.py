@@ -33,7 +33,7 @@ import numpy as np
 
 from sim.manipulation import grasp, release
 from sim.motion import Motion, MotionResult
-from sim.outcome import Outcome, Program
+from sim.outcome import REST_SPEED, Outcome, Program, object_speed, table_check
 
 if TYPE_CHECKING:
     from sim.embodiment import Embodiment
@@ -316,11 +316,16 @@ def put_back(world: World, start: tuple[float, float]) -> str | None:
     """After PERCEIVE, before the next word: if the object is no longer at rest on the table
     (a ball rolled away from where it was set down, or off the table), the experimenter puts
     it back at ``start``, at rest, as it was shown, and this says so; None if it stays where
-    the robot set it down."""
-    if world.object is None or world.object_at_rest_on_table():
+    the robot set it down. At rest on the table is what the object outcomes judge
+    (:func:`sim.outcome.table_check`, ``REST_SPEED``)."""
+    if world.object is None:
+        return None
+    off_table, speed = table_check(world), object_speed(world)
+    if off_table is None and speed < REST_SPEED:
         return None
     x, y, z = world.object_position()
-    where = "on the table, still moving" if world.object_on_table() else "off the table"
+    moving = f"on the table, still moving at {speed:.3f} m/s"
+    where = moving if off_table is None else "off the table"
     spec = world.scene.object
     assert spec is not None
     client: Any = world.client

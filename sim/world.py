@@ -10,9 +10,6 @@ import numpy as np
 from sim.physics import TIMESTEP, connect, import_pybullet
 from sim.scene import Scene
 
-REST_SPEED = 0.02
-"""m/s below which the object counts as at rest."""
-
 ON_TABLE_GAP = 0.005
 """m: an object whose lowest point is this close above the table top lies on it."""
 
@@ -100,10 +97,6 @@ class World:
         bottom = self.client.getAABB(self.object)[0][2]
         gap = bottom - self.scene.table.height
         return self.scene.table.covers(x, y) and gap < ON_TABLE_GAP
-
-    def object_at_rest_on_table(self) -> bool:
-        """Whether the object lies on the table and has (almost) stopped moving."""
-        return self.object_on_table() and self.object_speed() < REST_SPEED
 
     def distance_from(self, origin: tuple[float, float]) -> float:
         """Horizontal distance of the object's centre from ``origin`` (x, y)."""

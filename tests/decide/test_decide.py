@@ -8,6 +8,7 @@ from groundwork import files
 from groundwork.app.decide import decide, train_perception
 from kb.cli import cli
 from kb.objects import DEFAULT_CATALOGUE, load_catalogue
+from sim.outcome import REST_SPEED
 
 SCENE = "object: {{shape: cube, size: 0.05, mass: {mass}, colour: [0.85, 0.1, 0.1, 1]}}\n"
 
@@ -139,6 +140,21 @@ def test_a_held_out_object_end_to_end_deterministic_per_seed(runner, robot):
     assert runs[0] == runs[1]
     assert runs[0]["decision"] in ("ACCEPT", "REJECT")
     assert runs[0]["perceived"]["shape"] == runs[0]["true"]["shape"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["TEAL_BALL_2", "BIG_WHITE_BALL"])  # wrapped; power grasp
+def test_icub_rejects_a_held_out_ball_and_the_ball_it_lets_go_comes_to_rest(runner, name):
+    command = ["decide", "--object", name, "--robot", "icub", "--seed", "0", "-q",
+               "--format", "json"]  # fmt: skip
+    result = runner.invoke(cli, command)
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["decision"] == "REJECT"
+    assert data["placed_back"] is None  # at rest where PERCEIVE set it down
+    (release,) = [action for action in data["episode"]["actions"] if action["name"] == "release"]
+    assert release["achieved"], release["reason"]
+    assert release["measured"]["object_speed"] < REST_SPEED
 
 
 def test_kb_run_takes_a_scene_that_names_a_catalogue_object(runner, tmp_path):

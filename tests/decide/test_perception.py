@@ -6,6 +6,9 @@ import pytest
 from groundwork.app.decide import perceive, scene_of
 from kb.objects import load_catalogue
 from sim import Scene, SceneObject, simulate
+from sim.outcome import REST_SPEED
+from sim.perception import put_back
+from sim.world import World
 
 CATALOGUE = load_catalogue()
 BOUNDS = {"mass": 0.02, "size": 0.003, "colour": 0.1}
@@ -92,3 +95,20 @@ def test_icub_weighs_with_either_hand():
         perception = perceive(scene_of(obj), robot="icub", seed=0, hand=hand)
         assert perception.failure is None, (hand, perception.failure)
         assert abs(perception.features.mass - obj.mass) < BOUNDS["mass"], hand
+
+
+@pytest.mark.parametrize("speed", [0.015, 0.0])
+def test_a_ball_still_rolling_after_perceive_is_put_back_as_the_outcomes_judge_rest(speed):
+    # Rolling at 1.5 cm/s is not at rest for RELEASE (below 1 cm/s): nor for putting it back.
+    ball = Scene(object=SceneObject(shape="sphere", size=0.035, mass=0.12))
+    world = World(ball, (0.26, -0.13))
+    try:
+        world.client.resetBaseVelocity(world.object, (speed, 0.0, 0.0), (0.0, speed / 0.0175, 0.0))
+        note = put_back(world, (0.30, -0.10))
+        if speed < REST_SPEED:
+            assert note is None
+        else:
+            assert note is not None and f"still moving at {speed:.3f} m/s" in note
+            assert tuple(world.object_position()[:2]) == pytest.approx((0.30, -0.10))
+    finally:
+        world.close()
