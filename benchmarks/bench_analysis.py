@@ -4,6 +4,7 @@
     python benchmarks/bench_analysis.py              # import, analyse, ground, analyse again
     python benchmarks/bench_analysis.py --senses first --exact --out results.json
     python benchmarks/bench_analysis.py --ablation   # kernel and greedy set per importer switch
+    python benchmarks/bench_analysis.py --graph old  # on the graph issue 13 was measured on
 
 Every step runs as a user runs it, the ``kb`` command in a fresh process, timed from outside:
 
@@ -16,6 +17,11 @@ Every step runs as a user runs it, the ``kb`` command in a fresh process, timed 
 3. ``kb ground --dictionary DIR --out grounded.yaml``, then ``kb validate --no-motors`` on it;
 4. ``kb analyze grounded.yaml --format json``: the grounding depth of every word of the
    lexicon that the grounding set makes of WordNet.
+
+``--graph old`` imports with ``kb import wordnet --old-rules``: the importer's rules before issue
+13's fixes, the graph the issue's figures were measured on (kernel 25,493, 45 words undefined;
+its greedy set 4,633, 4,531 made minimal, 4,462 by a Galinier annealing in C in 120 s), and
+prints those figures beside ours.
 
 The published figures for comparison (Vincent-Lamarre et al. 2016, same method, their own
 preprocessing): kernel about 10% of the dictionary, grounding set about 1%.
@@ -57,6 +63,11 @@ def run_timed(args: list[str]) -> tuple[float, float, str]:
     return seconds, cpu, done.stdout
 
 
+def rules(args: argparse.Namespace) -> list[str]:
+    """The importer's switch for ``--graph``."""
+    return ["--old-rules"] if args.graph == "old" else []
+
+
 def share(part: int, whole: int) -> str:
     return f"{part:>8,}  {100 * part / whole:5.2f}%"
 
@@ -66,6 +77,12 @@ def main() -> None:
     parser.add_argument("--wordnet-dir", type=Path, default=Path("/usr/share/wordnet"))
     parser.add_argument("--senses", choices=["all", "first"], default="all")
     parser.add_argument("--exact", action="store_true", help="kb analyze --exact")
+    parser.add_argument(
+        "--graph",
+        choices=["new", "old"],
+        default="new",
+        help="old: import with the rules before issue 13's fixes (kb import wordnet --old-rules)",
+    )
     parser.add_argument("--repeat", type=int, default=2, help="runs of kb analyze (identical?)")
     parser.add_argument(
         "--ablation",
@@ -93,11 +110,12 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
     limit = ["--exact"] if args.exact else []
     import_seconds, out = run(
         ["import", "wordnet", "--wordnet-dir", str(args.wordnet_dir), "--senses", args.senses,
-         "--out", str(dictionary), "--format", "json", "--quiet"]
+         "--out", str(dictionary), "--format", "json", "--quiet", *rules(args)]
     )  # fmt: skip
     counts = json.loads(out)
     size = (dictionary / "wordnet.yaml").stat().st_size
-    print(f"kb import wordnet (senses: {args.senses}): {import_seconds:.1f} s, "
+    print(f"kb import wordnet (senses: {args.senses}, graph: {args.graph}): "
+          f"{import_seconds:.1f} s, "
           f"{counts['words']:,} words, {counts['edges']:,} definition words, "
           f"{size / 1e6:.1f} MB")  # fmt: skip
     for key in ("lemmas", "unnamed_lemmas", "merged_lemmas", "undefined", "self_references",
@@ -134,6 +152,9 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
               f"{grounding['lower_bound']:,} "
               f"({'met' if grounding['lower_bound'] >= 4000 else 'NOT met'}); <= 120 s CPU: "
               f"{analyze_cpu:.0f} s ({'met' if analyze_cpu <= 120 else 'NOT met'})")  # fmt: skip
+    if args.senses == "all" and args.graph == "old":
+        print("    issue 13's figures on this graph: greedy 4,633, made minimal 4,531, a Galinier "
+              f"annealing in C (120 s) 4,462; ours: {grounding['size']:,}")  # fmt: skip
     if args.senses == "first" and args.exact:
         verdict = "proven minimum" if grounding["optimal"] else f"gap {grounding['gap']:,}"
         print(f"    target (first senses, --exact): proven minimum or the gap within 10 minutes: "
@@ -204,7 +225,7 @@ def ablation(work: Path, args: argparse.Namespace) -> dict[str, object]:
         out = work / label.strip("-")
         _, imported = run(["import", "wordnet", "--wordnet-dir", str(args.wordnet_dir),
                            "--senses", args.senses, "--out", str(out), "--format", "json",
-                           "--quiet", "--force", *extra])  # fmt: skip
+                           "--quiet", "--force", *rules(args), *extra])  # fmt: skip
         _, analysed = run(["analyze", "--dictionary", str(out), "--format", "json", "--quiet",
                            "--moves", "0", "--rounds", "0"])  # fmt: skip
         data, counts = json.loads(analysed), json.loads(imported)

@@ -212,6 +212,11 @@ class GlossOptions:
     """Only the gloss up to its first ``;`` (its first clause)."""
     multiword: bool = True
     """Take runs of tokens that are multi-word lemmas as those lemmas."""
+    old_rules: bool = False
+    """The rules before issue 13's fixes, to rebuild the graph its figures were measured on:
+    every stop word dropped (no noun after a determiner, no definition by stop words), a
+    multi-word lemma ends before a stop word, and one that is the defined word is taken out
+    whole (as its own name) instead of giving its parts."""
 
 
 @dataclass(frozen=True)
@@ -259,7 +264,7 @@ def import_wordnet(
                 raise WordNetError(f"index.{pos}", f"{name} has synset {offset}, not in data.{pos}")
         counts.senses += len(synsets)
         words = _definition(name, synsets, reader, counts, stop_words=False)
-        if not words or words.keys() == {name}:
+        if not options.old_rules and (not words or words.keys() == {name}):
             words = _definition(name, synsets, reader, counts, stop_words=True)
             counts.stop_word_definitions += bool(words.keys() - {name})
         if name in words:
@@ -337,7 +342,8 @@ class _GlossReader:
                 else:
                     self.counts.collocations += 1
                     parts = tokens[at : at + length]
-                    yield name, tuple(n for part in parts for n in self._content(part, None))
+                    own = () if self.options.old_rules else parts
+                    yield name, tuple(n for part in own for n in self._content(part, None))
                 at += length
                 continue
             yield from self._content(tokens[at], tokens[at - 1] if at else None)
@@ -346,7 +352,8 @@ class _GlossReader:
     def _content(self, token: str, previous: str | None) -> Iterator[str]:
         """A single token's names: none for a stop word, unless it is a noun after a
         determiner."""
-        if token in STOP_WORDS and not (previous in DETERMINERS and token in self.nouns):
+        noun = previous in DETERMINERS and token in self.nouns and not self.options.old_rules
+        if token in STOP_WORDS and not noun:
             self.counts.stop_words += 1
             return
         if token in STOP_WORDS:
@@ -365,6 +372,8 @@ class _GlossReader:
         end = at + 1
         while prefix in self.prefixes and end < len(tokens):
             last = tokens[end]
+            if self.options.old_rules and last in STOP_WORDS:
+                break
             for form in (last, *self._inflected(last)):
                 lemma = "_".join((*prefix, form))
                 if lemma in self.multiword:
@@ -447,14 +456,18 @@ def wordnet_dictionary(
     senses: Senses = "all",
     first_clause: bool = False,
     no_multiword: bool = False,
+    old_rules: bool = False,
 ) -> Imported:
     """WordNet 3.0 as a dictionary ready to write (``kb import wordnet``)."""
-    options = GlossOptions(first_clause=first_clause, multiword=not no_multiword)
+    options = GlossOptions(
+        first_clause=first_clause, multiword=not no_multiword, old_rules=old_rules
+    )
     imported = import_wordnet(read_wordnet(wordnet_dir), senses=senses, options=options)
     entries, warnings = clean_entries(imported.entries)
     counts = imported.counts
     switches = [f"senses: {senses}", f"first clause only: {first_clause}",
-                f"multi-word lemmas: {not no_multiword}"]  # fmt: skip
+                f"multi-word lemmas: {not no_multiword}",
+                f"rules before issue 13: {old_rules}"]  # fmt: skip
     return Imported(
         name="wordnet-3.0",
         description=f"WordNet 3.0, {counts.words} lemmas defined by their glosses "
@@ -488,5 +501,9 @@ WORDNET = Importer(
                      "method's definitions).", default=False, kind="flag"),
         ImportOption("no_multiword", "Take every token alone: no multi-word lemmas "
                      "(HOT_DOG) in definitions.", default=False, kind="flag"),
+        ImportOption("old_rules", "The rules before issue 13's fixes (every stop word "
+                     "dropped; a multi-word lemma that is the defined word left out whole): "
+                     "the graph the issue's figures were measured on.", default=False,
+                     kind="flag"),
     ),
 )  # fmt: skip

@@ -244,6 +244,33 @@ def test_stop_words_that_carry_meaning_are_kept(tmp_path):
     assert definition(imported, "ARE") == ("UNIT", "AREA")
 
 
+def test_the_old_rules_rebuild_the_graph_issue_13_was_measured_on(tmp_path):
+    synsets = [
+        ("noun", ["young_woman"], "a young woman"),
+        ("noun", ["woman", "young", "man", "war"], "an adult female person"),
+        ("noun", ["centare"], "a centare is 1/100th of an are"),
+        ("noun", ["are"], "a unit of area"),
+        ("verb", ["loiter"], "be about"),
+        ("verb", ["be"], "have the quality of being"),
+        ("adv", ["about"], "in the area"),
+        ("noun", ["man_of_war"], "a warship"),
+        ("noun", ["fleet"], "many a man of war"),
+        ("noun", ["unit", "area", "quality", "warship", "many"], "a unit"),
+    ]
+    wordnet = read_wordnet(write_wordnet(tmp_path / "wn", synsets, {}))
+    new = import_wordnet(wordnet)
+    old = import_wordnet(wordnet, options=GlossOptions(old_rules=True))
+    assert definition(new, "FLEET") == ("MANY", "MAN_OF_WAR")
+    # the old rules: a multi-word lemma ends before a stop word, every stop word goes, and a
+    # word whose only content word is itself is left undefined
+    assert definition(old, "FLEET") == ("MANY", "MAN", "WAR")
+    for word in ("YOUNG_WOMAN", "CENTARE", "LOITER"):
+        assert definition(new, word) != ()
+        assert definition(old, word) == ()
+    assert definition(old, "ARE") == definition(new, "ARE") == ("UNIT", "AREA")
+    assert old.counts.undefined == new.counts.undefined + 3
+
+
 def test_first_clause_and_no_multiword_switches(wordnet_dir):
     wordnet = read_wordnet(wordnet_dir)
     every = import_wordnet(wordnet)
