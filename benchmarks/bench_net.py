@@ -55,6 +55,7 @@ from torch import nn
 
 import kb
 import net
+from net import kernel
 from net.report import markdown
 from net.transfer import COMBINE, ground_directly
 
@@ -255,35 +256,39 @@ def torch_recurrent_us(config: net.TrainingConfig, iterations: int = 600) -> flo
 
 
 def recurrent_part(repeat: int) -> dict[str, object]:
-    """The recurrent network's figures, beside the 2011 kernel's and torch's of the same run."""
+    """The recurrent network's figures, beside the 2011 kernel's and torch's of the same run,
+    in wall-clock and CPU seconds of this process (the least of ``repeat``; one run of 100)."""
     paper = kb.load()
     recurrent, mlp = net.TrainingConfig(model="recurrent"), net.TrainingConfig()
-    net.train(paper, recurrent.model_copy(update={"iterations": 10}), seeds=[0])  # load kernels
+    for n in kernel.WIDTHS:  # load (or compile) every width's kernels first
+        net.train(paper, recurrent.model_copy(update={"iterations": 10}), seeds=range(n))
     steps = len(paper.levels) * recurrent.iterations
-    one = best(lambda: net.train(paper, recurrent, seeds=[0]), repeat)
-    hundred = best(lambda: net.train(paper, recurrent, seeds=range(100)), 1)
-    mlp_one = best(lambda: net.train(paper, mlp, seeds=[0]), repeat)
-    mlp_hundred = best(lambda: net.train(paper, mlp, seeds=range(100)), 1)
+    one, one_cpu = ours_cpu(paper, recurrent, 1, repeat)
+    hundred, hundred_cpu = ours_cpu(paper, recurrent, 100, 1)
+    mlp_one, mlp_one_cpu = ours_cpu(paper, mlp, 1, repeat)
+    mlp_hundred, mlp_hundred_cpu = ours_cpu(paper, mlp, 100, 1)
     torch_us = torch_recurrent_us(recurrent)
+    per_iteration = [1e6 * t / steps / 100 for t in (hundred, hundred_cpu, mlp_hundred_cpu)]
     rows = [
-        ["one seed of the paper's curriculum: s", f"{one:.3f}", "< 1", f"{mlp_one:.3f}"],
-        ["100 seeds batched: s", f"{hundred:.2f}", "< 20", f"{mlp_hundred:.2f}"],
-        [
-            "µs a seed-iteration (100 seeds)",
-            f"{1e6 * hundred / steps / 100:.3f}",
-            "—",
-            f"{1e6 * mlp_hundred / steps / 100:.3f}",
-        ],
-        ["torch per-sample loop: µs an iteration", f"{torch_us:.0f}", "—", "—"],
-        ["speed-up over the torch loop", f"{torch_us / (1e6 * one / steps):,.0f}x", "—", "—"],
+        ["one seed of the paper's curriculum: s", one, one_cpu, "< 1", mlp_one_cpu],
+        ["100 seeds batched: s", hundred, hundred_cpu, "< 20", mlp_hundred_cpu],
+        ["µs a seed-iteration (100 seeds)", *per_iteration[:2], "—", per_iteration[2]],
+        ["torch per-sample loop: µs an iteration", torch_us, "—", "—", "—"],
+        ["speed-up over the torch loop (wall)", torch_us / (1e6 * one / steps), "—", "—", "—"],
     ]
+    rows = [[f"{x:.3f}" if isinstance(x, float) else x for x in row] for row in rows]
     print("\n## The recurrent network (rehearsal, 16 hidden), beside the 2011 kernel\n")
-    print(markdown(["figure", "recurrent", "target", "2011 network"], rows))
+    header = ["figure", "recurrent (wall)", "recurrent (CPU)", "target", "2011 network (CPU)"]
+    print(markdown(header, rows))
     return {
         "one_seed_seconds": one,
+        "one_seed_cpu_seconds": one_cpu,
         "hundred_seeds_seconds": hundred,
+        "hundred_seeds_cpu_seconds": hundred_cpu,
         "mlp_one_seed_seconds": mlp_one,
+        "mlp_one_seed_cpu_seconds": mlp_one_cpu,
         "mlp_hundred_seeds_seconds": mlp_hundred,
+        "mlp_hundred_seeds_cpu_seconds": mlp_hundred_cpu,
         "torch_loop_us_per_iteration": torch_us,
     }
 

@@ -105,7 +105,8 @@ class Batch(ABC):
 
     Seed k of a batch computes exactly what seed k alone computes: each network draws from its
     own streams (``numpy.random.SeedSequence(seed).spawn(2)``: initial weights, order of
-    presentation) and the compiled code runs the networks one after the other.
+    presentation) and the compiled code does each network's arithmetic, in its SIMD lane or
+    alone, with the same operations in the same order.
     """
 
     def __init__(self, seeds: Sequence[int], config: TrainingConfig) -> None:

@@ -61,13 +61,13 @@ several times over and keep a block's arrays in the core's cache; a batch of few
 takes the least width that holds it, so one seed alone computes no padding."""
 
 
-def lanes(n_networks: int) -> int:
-    """The width of the blocks of a batch of ``n_networks``.
+def lanes(n_networks: int, widths: tuple[int, ...] = WIDTHS) -> int:
+    """The width of the blocks of a batch of ``n_networks``, one of ``widths``.
 
     >>> [lanes(n) for n in (1, 2, 4, 5, 16, 1000)]
     [1, 4, 4, 16, 16, 16]
     """
-    return next((width for width in WIDTHS if width >= n_networks), WIDTHS[-1])
+    return next((width for width in widths if width >= n_networks), widths[-1])
 
 
 _SCALE = 32 / math.log(2)

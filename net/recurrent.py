@@ -25,6 +25,7 @@ from kb.knowledge import KnowledgeBase, Level
 from net import kernel, recurrent_kernel
 from net.architecture import END, Architecture, Batch, LevelTargets, Patterns, Probes
 from net.config import TrainingConfig
+from net.engine import blocked, unblocked
 from net.errors import ConfigError
 from net.fidelity import sequence_lengths
 
@@ -43,11 +44,13 @@ class Recurrent(Architecture):
     """Measured over seeds 0-7 of the paper's lexicon (docs/network.md): with the 2011
     network's 8 hidden units, learning rate 0.2 and no rehearsal, every earlier level is
     forgotten; with these, 98 % of the words' sequences are exact at the end."""
-    compile_seconds: ClassVar[float] = 4.0
+    compile_seconds: ClassVar[float] = 9.0
+
+    batch_sizes: ClassVar[tuple[int, ...]] = recurrent_kernel.WIDTHS
 
     def kernels(self, n_networks: int) -> tuple[Dispatcher, ...]:
         rk = recurrent_kernel
-        return (rk.train, rk.probe, rk.outputs, rk.catch_up)
+        return (rk.compiled_train(n_networks), rk.probe, rk.outputs, rk.catch_up)
 
     def check(self, base: KnowledgeBase, config: TrainingConfig) -> None:
         """A word whose expansion is longer than ``config.max_length`` cannot be produced, and
@@ -142,22 +145,28 @@ class Sequences(Batch):
         if not config.bias:  # drawn all the same, so the weights do not depend on the option
             arrays["bias"][:] = 0.0
             arrays["output_bias"][:] = 0.0
+        self._lanes = recurrent_kernel.lanes(n)
+        """Networks a block (``recurrent_kernel.WIDTHS``)."""
+        weights = {name: blocked(w, self._lanes) for name, w in arrays.items()}
         zeros = np.zeros_like
         self.state: recurrent_kernel.State = (
-            arrays["input"],
-            zeros(arrays["input"]),
-            np.zeros((n, n_inputs), dtype=np.int64),
-            arrays["bias"],
-            zeros(arrays["bias"]),
-            arrays["state"],
-            zeros(arrays["state"]),
-            arrays["output"],
-            zeros(arrays["output"]),
-            arrays["output_bias"],
-            zeros(arrays["output_bias"]),
+            weights["input"],
+            zeros(weights["input"]),
+            np.zeros(weights["input"].shape[:2] + weights["input"].shape[3:], dtype=np.int64),
+            weights["bias"],
+            zeros(weights["bias"]),
+            weights["state"],
+            zeros(weights["state"]),
+            weights["output"],
+            zeros(weights["output"]),
+            weights["output_bias"],
+            zeros(weights["output_bias"]),
         )
         self.clock = 0
         self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
+        self._blocked: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        """Targets and lengths in the kernel's layout, by the ``id`` of the array they were
+        made from."""
 
     def restart(self) -> None:
         recurrent_kernel.catch_up(
@@ -167,6 +176,7 @@ class Sequences(Batch):
             velocity[:] = 0.0
         self.state[2][:] = 0
         self.clock = 0
+        self._blocked.clear()
 
     def train(
         self,
@@ -189,8 +199,8 @@ class Sequences(Batch):
         recurrent_kernel.train(
             self.state,
             np.ascontiguousarray(patterns.inputs, dtype=np.int64),
-            np.ascontiguousarray(patterns.targets, dtype=np.float64),
-            np.ascontiguousarray(patterns.lengths, dtype=np.int64),
+            self._kernel_layout(patterns.targets, np.float64),
+            self._kernel_layout(patterns.lengths, np.int64),
             np.ascontiguousarray(order, dtype=np.int64),
             self.clock,
             cfg.learning_rate,
@@ -205,7 +215,7 @@ class Sequences(Batch):
         self.clock += steps
 
     def probe(self, probes: Probes) -> np.ndarray:
-        out = np.empty((len(self), probes.n_groups))
+        out = np.empty((len(self.state[0]), probes.n_groups, self._lanes))
         cfg = self.config
         recurrent_kernel.probe(
             self.state,
@@ -217,13 +227,13 @@ class Sequences(Batch):
             self._kernel_probes(probes),
             out,
         )
-        return out
+        return unblocked(out, len(self))
 
     def outputs(self, units: np.ndarray) -> np.ndarray:
         """Every network's outputs at every step for the input units, learning off: shape
         (networks, units, steps, primitives + END)."""
         units = np.ascontiguousarray(units, dtype=np.int64)
-        out = np.empty((len(self), len(units), self.steps, self.n_outputs))
+        out = np.empty((len(self.state[0]), len(units), self.steps, self.n_outputs, self._lanes))
         cfg = self.config
         recurrent_kernel.outputs(
             self.state,
@@ -235,7 +245,7 @@ class Sequences(Batch):
             units,
             out,
         )
-        return out
+        return unblocked(out, len(self))
 
     def generate(self, units: np.ndarray) -> np.ndarray:
         outputs = self.outputs(units)
@@ -248,34 +258,42 @@ class Sequences(Batch):
 
     def weights(self) -> dict[str, np.ndarray]:
         """The current weights in torch's layout (``RecurrentNet``'s state dict), one per seed."""
+        # The closed form the kernel applies, rounded the same way (``_current_rows``).
         step = self.config.learning_rate * self._reach[self.clock - self.state[2]]
-        inputs = self.state[0] - step[..., None] * self.state[1]
-        return {
-            "input.weight": inputs.transpose(0, 2, 1).copy(),
-            "input.bias": self.state[3].copy(),
-            "state.weight": self.state[5].transpose(0, 2, 1).copy(),
-            "output.weight": self.state[7].transpose(0, 2, 1).copy(),
-            "output.bias": self.state[9].copy(),
-        }
+        inputs = self.state[0] - step[:, :, None] * self.state[1]
+        return self._torch_layout(inputs, *(self.state[k] for k in (3, 5, 7, 9)))
 
     def velocities(self) -> dict[str, np.ndarray]:
         """The current momentum buffers, laid out as ``weights``."""
-        inputs = self._decay[self.clock - self.state[2]][..., None] * self.state[1]
+        inputs = self._decay[self.clock - self.state[2]][:, :, None] * self.state[1]
+        return self._torch_layout(inputs, *(self.state[k] for k in (4, 6, 8, 10)))
+
+    def _torch_layout(self, *arrays: np.ndarray) -> dict[str, np.ndarray]:
+        inputs, bias, state, output, output_bias = (unblocked(a, len(self)) for a in arrays)
         return {
             "input.weight": inputs.transpose(0, 2, 1).copy(),
-            "input.bias": self.state[4].copy(),
-            "state.weight": self.state[6].transpose(0, 2, 1).copy(),
-            "output.weight": self.state[8].transpose(0, 2, 1).copy(),
-            "output.bias": self.state[10].copy(),
+            "input.bias": bias,
+            "state.weight": state.transpose(0, 2, 1).copy(),
+            "output.weight": output.transpose(0, 2, 1).copy(),
+            "output.bias": output_bias,
         }
+
+    def _kernel_layout(self, array: np.ndarray, dtype: type) -> np.ndarray:
+        """Targets or lengths (networks, patterns, ...) in the kernel's layout, made once."""
+        made = self._blocked.get(id(array))
+        if made is None or made[0] is not array:
+            made = (array, blocked(np.asarray(array, dtype=dtype), self._lanes))
+            self._blocked[id(array)] = made
+        return made[1]
 
     def _kernel_probes(self, probes: Probes | None) -> recurrent_kernel.Probes:
         if probes is None:
             empty = np.zeros(0, dtype=np.int64)
+            blocks = len(self.state[0])
             return (
                 empty,
-                np.zeros((len(self), 0, self.steps, self.n_outputs)),
-                np.zeros((len(self), 0), dtype=np.int64),
+                np.zeros((blocks, 0, self.steps, self.n_outputs, self._lanes)),
+                np.zeros((blocks, 0, self._lanes), dtype=np.int64),
                 empty,
                 0,
                 1 << 62,
@@ -284,8 +302,8 @@ class Sequences(Batch):
         assert patterns.lengths is not None
         return (
             np.ascontiguousarray(patterns.inputs, dtype=np.int64),
-            np.ascontiguousarray(patterns.targets, dtype=np.float64),
-            np.ascontiguousarray(patterns.lengths, dtype=np.int64),
+            self._kernel_layout(patterns.targets, np.float64),
+            self._kernel_layout(patterns.lengths, np.int64),
             np.ascontiguousarray(probes.groups, dtype=np.int64),
             probes.n_groups,
             probes.every,

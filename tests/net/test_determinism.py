@@ -70,10 +70,12 @@ def test_two_worker_processes_give_the_same_run(four_levels, model):
         assert all(map(np.array_equal, ours.exact_sequence, theirs.exact_sequence))
 
 
-def test_seed_k_of_a_batch_of_many_blocks_equals_seed_k_alone(paper):
-    """A batch wider than the kernel's SIMD lanes (two blocks, the second padded) against
-    each seed computed alone, where the compiled loops run on one lane."""
-    config = TrainingConfig(iterations=300, record_every=50, rehearse=True)
+@pytest.mark.parametrize("model", ["mlp", "recurrent"])
+def test_seed_k_of_a_batch_of_many_blocks_equals_seed_k_alone(paper, model):
+    """A batch wider than the kernel's SIMD lanes (two blocks, the second padded; for the
+    recurrent network, lanes presenting sequences of different lengths) against each seed
+    computed alone, where the compiled loops run on one lane."""
+    config = TrainingConfig(model=model, iterations=300, record_every=50, rehearse=True)
     seeds = [kernel.WIDTHS[-1] + 3, 0, *range(2, kernel.WIDTHS[-1] + 3)]
     batch = net.train(paper, config, seeds=seeds)
     for k in (0, 1, kernel.WIDTHS[-1] - 1, kernel.WIDTHS[-1] + 1):
