@@ -28,7 +28,8 @@ against the 2011 kernel's and a plain per-sample torch loop of the same network 
 teacher-forced, ``optim.SGD``), all in the same run. ``--part command`` times ``kb train
 --seeds 1`` as a user runs it, a whole process (target <= 1 s), beside the bare
 ``python -c "import kb"`` of the same run, its first run with an empty cache, and ``kb cache
-warm`` into an empty cache (the README's install line) followed by a first run. ``--part
+warm`` into an empty cache (the README's install line) followed by a first run (last measured,
+loaded machine, CPU: 36.7 s, then 0.97 s, target <= 1 s; docs/network.md). ``--part
 workers`` times 1,000 seeds in one process and in two (issue 14: <= 10 s). On a machine shared
 with other work, every figure is the minimum of ``--repeat`` runs; the load average is printed
 and recorded. ``--compare OLD.json`` prints every figure of an earlier ``--json`` (the code
