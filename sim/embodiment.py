@@ -78,6 +78,9 @@ class Embodiment(ABC):
     """The object's shape and size (m) as the robot's camera measured them (PERCEIVE sets it);
     None until it looks, and again at the start of each episode. A hand that chooses its grasp
     by the object chooses by this when set (:mod:`sim.preshape`)."""
+    grasp_attempt: int = 0
+    """Which of the hand's ways of taking hold of the object GRASP is using (0: the first of
+    :meth:`grasp_count`); GRASP sets it, and it stays while the object is held."""
 
     def __init__(self, world: World) -> None:
         self.world = world
@@ -216,6 +219,11 @@ class Embodiment(ABC):
         down around it): ``close_hand`` unless the hand has its own grasps."""
         return self.close_hand()
 
+    def grasp_count(self) -> int:
+        """How many ways the hand has of taking hold of the object, tried in turn by GRASP
+        (each after the one before left the object on the table): one unless the hand says."""
+        return 1
+
     def grasp_point(self) -> np.ndarray:
         """Where the object's centre goes in the tool frame (x, y) when the hand closes on it
         (between thumb and fingers); the tool frame's origin unless the hand says otherwise."""
@@ -236,6 +244,7 @@ class Embodiment(ABC):
         episode then runs exactly as in a newly built world."""
         self._let_go()
         self.seen = None
+        self.grasp_attempt = 0
         self.world.restart(scene, object_start)
         self.targets = self.home_targets.copy()
         self.kinematics.set_object(scene)

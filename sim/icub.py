@@ -27,7 +27,7 @@ from sim.face import Face
 from sim.hand import FINGER_TORQUE, FINGERS, GRIP_PRELOAD, HANDS, POSES, Hand, joint_name
 from sim.kinematics import Kinematics, Pose
 from sim.motion import Instant, Motion
-from sim.preshape import grasp_for
+from sim.preshape import grasp_for, grasps, known_object
 from sim.scene import Scene
 from sim.world import World
 
@@ -307,6 +307,10 @@ class ICub(Embodiment):
         if grasp.name == "wrap":
             depth = min(depth, 2 * half - WALL_MARGIN)
         return depth, self.palm_touching if grasp.palm_stop else self.touching
+
+    def grasp_count(self) -> int:
+        known = known_object(self)
+        return len(grasps(*known)) if known is not None else 1
 
     def grasp_point(self) -> np.ndarray:
         return np.array(grasp_for(self).point)

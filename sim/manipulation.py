@@ -8,6 +8,7 @@ embodiment's, best first) until one is reachable with the arm out of the way.
 from __future__ import annotations
 
 from collections.abc import Callable, Generator
+from dataclasses import replace
 
 import numpy as np
 
@@ -214,14 +215,35 @@ def _slide_held(body: Embodiment, sign: float, name: str) -> list[JointMove]:
 
 
 def grasp(body: Embodiment) -> Program:
-    """Take hold of the object from above: it must be attached and rise with the hand."""
+    """Take hold of the object from above: it must be attached and rise with the hand.
+
+    The hand's ways of taking hold (:meth:`~sim.embodiment.Embodiment.grasp_count`) are tried
+    in turn while one fails with the object left on the table, as a robot that feels the
+    object not come up with its hand tries again; each try is judged as strictly as the last,
+    and the outcome says which try held and why the ones before failed."""
     world = body.world
     if world.object is None:
         return _no_object("grasp")
-    if not body.holding():
+    if body.holding():
+        return (yield from _lift(body))
+    earlier: list[str] = []
+    for attempt in range(body.grasp_count()):
+        body.grasp_attempt = attempt
         failure = yield from _take_hold(body)
-        if failure:
-            return Outcome(False, f"grasp: {failure}")
+        outcome = Outcome(False, f"grasp: {failure}") if failure else (yield from _lift(body))
+        if outcome.achieved or not world.object_on_table() or attempt + 1 == body.grasp_count():
+            break
+        earlier.append(f"try {attempt + 1}: {outcome.reason.removeprefix('grasp: ')}")
+    measured = {**outcome.measured, "tries": float(len(earlier) + 1)}
+    if not earlier:
+        return replace(outcome, measured=measured)
+    reason = f"{outcome.reason} (try {len(earlier) + 1}; {'; '.join(earlier)})"
+    return Outcome(outcome.achieved, reason, measured)
+
+
+def _lift(body: Embodiment) -> Program:
+    """Lift the object in hand and weigh it: it must be held and have risen with the hand."""
+    world = body.world
     start_object = world.object_position()[2]
     start_hand = body.tool_pose()[0][2]
     position, orientation = body.kinematics.tool_pose(body.targets)

@@ -27,6 +27,11 @@ Letting go of a wrapped object, only the fingers open: the thumb stays under the
 the hand is shaped for the next grasp (swung out fast beside a ball resting on the table, it
 flicked the ball off the table).
 
+Near ``SMALL`` neither grasp is sure of a cube or can: if one leaves the object on the table
+(the hand closed beside it, or lifted without it), GRASP tries the other, then the first again
+from where the object now lies (:func:`grasps`), as a robot feels the object not come up with
+its hand and takes hold again; each try is judged as strictly as one alone.
+
 All hold by friction alone, each finger motor at its bounded torque
 (:data:`sim.hand.FINGER_TORQUE`): a frictionless or a too heavy object slips out as the hand
 lifts, and GRASP says so.
@@ -106,6 +111,14 @@ WRAP_PRELOAD = 0.03
 with the diagonal grasp's 0.1 rad, a ball held in the wrap still trembled through STOP for 12 of
 40 catalogue balls, with this for none."""
 
+REGRASP_BAND = 0.006
+"""m: a cube or can this close to ``SMALL`` has other tries (:func:`grasps`): the grasp of the
+other side of ``SMALL``, then its own again. Of the 25 randomised scenes' cubes of 4.3 to
+4.8 cm (seeds 0-99), the wrap let 10 stay on the table as the hand lifted (its hook lands on
+the cube's top, not beyond its far side: the cube is as tall as the thumb wall leaves room
+for), the diagonal grasp closed with the thumb not opposite on 8, both failed on 4; tried in
+turn, wrap, diagonal, wrap, 24 of 25 are held."""
+
 POWER_POINT = (0.036, -0.02)
 """m: where the centre of an object taken by the power grasp goes in the palm frame."""
 
@@ -147,13 +160,39 @@ def choose(shape: str, size: float) -> Grasp:
     >>> [choose(shape, size).name for shape, size in objects]
     ['diagonal', 'wrap', 'wrap', 'power']
     """
-    if shape != "sphere" and size > SMALL:
-        if shape != "cube":  # a can: the open hand closes at once, at full torque
-            return Grasp("diagonal", POSES["open"], POSES["open"], DIAGONAL_POINT, OPPOSITION,
-                         True, (("close the hand", POSES["close"]),))  # fmt: skip
-        closing = (("oppose the thumb", POSES["open"]), ("close the hand", POSES["close"]))
-        return Grasp("diagonal", POSES["approach"], POSES["open"], DIAGONAL_POINT, OPPOSITION,
-                     True, closing, DIAGONAL_SQUEEZE)  # fmt: skip
+    return _diagonal(shape) if shape != "sphere" and size > SMALL else _enclosing(size)
+
+
+def grasps(shape: str, size: float) -> tuple[Grasp, ...]:
+    """The grasps to try, in turn, on an object of ``shape`` and ``size`` (m) (GRASP tries the
+    next when one leaves the object on the table): the one :func:`choose` picks; for a cube or
+    can within ``REGRASP_BAND`` of ``SMALL`` then the one of the other side of ``SMALL``, then
+    the first again, from where the object now lies.
+
+    >>> objects = [("cube", 0.046), ("cube", 0.05), ("cube", 0.03), ("sphere", 0.046)]
+    >>> [[grasp.name for grasp in grasps(shape, size)] for shape, size in objects]
+    [['wrap', 'diagonal', 'wrap'], ['diagonal', 'wrap', 'diagonal'], ['wrap'], ['wrap']]
+    """
+    first = choose(shape, size)
+    if shape == "sphere" or abs(size - SMALL) > REGRASP_BAND:
+        return (first,)
+    other = _enclosing(size) if first.name == "diagonal" else _diagonal(shape)
+    return (first, other, first)
+
+
+def _diagonal(shape: str) -> Grasp:
+    """The diagonal grasp of a cube or (``shape`` not a cube) a can."""
+    if shape != "cube":  # a can: the open hand closes at once, at full torque
+        return Grasp("diagonal", POSES["open"], POSES["open"], DIAGONAL_POINT, OPPOSITION,
+                     True, (("close the hand", POSES["close"]),))  # fmt: skip
+    closing = (("oppose the thumb", POSES["open"]), ("close the hand", POSES["close"]))
+    return Grasp("diagonal", POSES["approach"], POSES["open"], DIAGONAL_POINT, OPPOSITION,
+                 True, closing, DIAGONAL_SQUEEZE)  # fmt: skip
+
+
+def _enclosing(size: float) -> Grasp:
+    """The wrap of an object of ``size`` (m), or the power grasp if it is too big to hook
+    beyond."""
     wall = {**POSES["open"], **THUMB_WALL}
     flexed = {**POSES["close"], **THUMB_WALL}
     if WRAP_X + size / 2 > HOOK_REACH:
@@ -184,6 +223,9 @@ def choose(shape: str, size: float) -> Grasp:
 
 
 def grasp_for(body: Embodiment) -> Grasp:
-    """The grasp for the object in front of ``body`` (the diagonal grasp without one)."""
+    """The grasp GRASP uses now on the object in front of ``body``: the first of
+    :func:`grasps`, or the next after one failed (:attr:`~sim.embodiment.Embodiment.grasp_attempt`);
+    the diagonal grasp without an object."""
     known = known_object(body)
-    return choose(*known) if known is not None else choose("cube", 1.0)
+    options = grasps(*known) if known is not None else (choose("cube", 1.0),)
+    return options[min(body.grasp_attempt, len(options) - 1)]

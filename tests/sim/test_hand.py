@@ -176,6 +176,21 @@ def test_the_fingers_hold_the_lifted_cube_still(seed, scene):
     assert stop.achieved, stop.reason
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [8, 46, 82])
+def test_a_cube_the_first_grasp_leaves_on_the_table_is_grasped_at_another_try(seed):
+    """kb evaluate's cubes of 4.4-4.8 cm: the wrap's hook lands on the cube's top, and the cube
+    stayed on the table as the hand lifted ("no finger touches the object"); the hand now
+    tries the diagonal grasp, then the wrap again from where the cube lies, each judged as
+    strictly (lifted with the hand, thumb and a finger on opposing sides)."""
+    scene = SceneRanges().draw(seed)
+    (grasp,) = simulate(["grasp"], seed=seed, scene=scene).actions
+    assert grasp.achieved, grasp.reason
+    assert grasp.measured["tries"] >= 2
+    assert grasp.measured["rise"] >= 0.04
+    assert "try 1: the hand" in grasp.reason  # why the first try failed is said
+
+
 def test_a_failing_stop_names_the_joint_and_its_speed(icub):
     world, body = icub
     body.targets[body.index["r_elbow"]] += 0.5  # the elbow is still on its way
