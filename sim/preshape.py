@@ -74,6 +74,16 @@ THUMB_WALL: Mapping[str, float] = {
 """The thumb's joints (rad) as a wall under the palm: its tip about 1.4 cm along the palm
 frame's x from the origin and 2.5 cm below the palm."""
 
+CUBE_WALL_DISTAL = 0.96
+"""rad: the thumb wall's distal flexion when the wrap takes a cube: the joint's limit. The
+fingers push the cube's flat face onto the thumb's tip and flex its distal joint from 0.8 onto
+the limit as they curl; held there by the object, contact and limit fought at about 70 Hz, and
+the joint trembled at 0.05-0.15 rad/s through STOP. Set there from the start, nothing moves it
+(KEEP on the 45 wrapped cubes of seeds 0-99: STOP's trembles 6 -> 2). A ball, whose contact
+pushes through its centre, leaves the distal joint short of its limit: its wall stays at 0.8
+(at the limit, 6 of 40 catalogue balls trembled through STOP, 1 at 0.8); cans were not
+measured."""
+
 HOOK = 0.2
 """rad: the fingers' proximal flexion while their distal joints bend (the hook): the finger
 tips come down beyond the object, clear of the table, before the fingers curl it in."""
@@ -160,7 +170,7 @@ def choose(shape: str, size: float) -> Grasp:
     >>> [choose(shape, size).name for shape, size in objects]
     ['diagonal', 'wrap', 'wrap', 'power']
     """
-    return _diagonal(shape) if shape != "sphere" and size > SMALL else _enclosing(size)
+    return _diagonal(shape) if shape != "sphere" and size > SMALL else _enclosing(shape, size)
 
 
 def grasps(shape: str, size: float) -> tuple[Grasp, ...]:
@@ -176,7 +186,7 @@ def grasps(shape: str, size: float) -> tuple[Grasp, ...]:
     first = choose(shape, size)
     if shape == "sphere" or abs(size - SMALL) > REGRASP_BAND:
         return (first,)
-    other = _enclosing(size) if first.name == "diagonal" else _diagonal(shape)
+    other = _enclosing(shape, size) if first.name == "diagonal" else _diagonal(shape)
     return (first, other, first)
 
 
@@ -190,11 +200,12 @@ def _diagonal(shape: str) -> Grasp:
                  True, closing, DIAGONAL_SQUEEZE)  # fmt: skip
 
 
-def _enclosing(size: float) -> Grasp:
-    """The wrap of an object of ``size`` (m), or the power grasp if it is too big to hook
-    beyond."""
-    wall = {**POSES["open"], **THUMB_WALL}
-    flexed = {**POSES["close"], **THUMB_WALL}
+def _enclosing(shape: str, size: float) -> Grasp:
+    """The wrap of an object of ``shape`` and ``size`` (m), or the power grasp if it is too big
+    to hook beyond."""
+    thumb = {**THUMB_WALL, **({"thumb_distal": CUBE_WALL_DISTAL} if shape == "cube" else {})}
+    wall = {**POSES["open"], **thumb}
+    flexed = {**POSES["close"], **thumb}
     if WRAP_X + size / 2 > HOOK_REACH:
         return Grasp(
             "power",
