@@ -13,12 +13,13 @@ thumb and fingers meet at right angles, not head on. Three grasps work with that
   ``OPPOSITION`` from the hand, so that thumb and fingers press on two opposite faces; a
   cylinder's flat base keeps it standing while the fingers push it onto the thumb.
 - **wrap** (every sphere, and any object of ``SMALL`` or less): the hand comes down with its
-  thumb already under the palm as a wall (``THUMB_WALL``), the object's near side just clear
-  of it, until any part of the hand touches the object; the fingers bend their tips down
-  beyond the object (``HOOK``: a finger curling whole from straight would hit the table
-  first), then curl and push the object onto the thumb: thumb and fingers on opposite sides
-  of it (a ball's contact normals run through its centre, so only such a grip holds it). A
-  cube faces the hand square (thumb and fingers on two opposite faces).
+  thumb already under the palm as a wall (``THUMB_WALL``; for a cube its tip flexed to the
+  limit, ``CUBE_WALL_DISTAL``, so that the cube's face cannot bend it), the object's near
+  side just clear of it, until any part of the hand touches the object; the fingers bend
+  their tips down beyond the object (``HOOK``: a finger curling whole from straight would hit
+  the table first), then curl and push the object onto the thumb: thumb and fingers on
+  opposite sides of it (a ball's contact normals run through its centre, so only such a grip
+  holds it). A cube faces the hand square (thumb and fingers on two opposite faces).
 - **power** (a ball too big to hook beyond, over ``HOOK_REACH``): the open hand comes down
   until it touches the ball, the thumb swings under the palm, and the fingers curl whole
   around the ball's far side, pushing it onto the thumb.
@@ -78,8 +79,10 @@ CUBE_WALL_DISTAL = 0.96
 """rad: the thumb wall's distal flexion when the wrap takes a cube: the joint's limit. The
 fingers push the cube's flat face onto the thumb's tip and flex its distal joint from 0.8 onto
 the limit as they curl; held there by the object, contact and limit fought at about 70 Hz, and
-the joint trembled at 0.05-0.15 rad/s through STOP. Set there from the start, nothing moves it
-(KEEP on the 45 wrapped cubes of seeds 0-99: STOP's trembles 6 -> 2). A ball, whose contact
+the joint trembled at 0.05-0.15 rad/s through STOP; yielding as the fingers curled, the wall let
+the cube turn out of the wrap, and the hand lifted without it. Set there from the start, the
+wall stands (of the 25 randomised cubes of 4.3-4.8 cm, the wrap's first try holds 22, 15
+before; KEEP on the 45 wrapped cubes of seeds 0-99: STOP's trembles 6 -> 2). A ball, whose contact
 pushes through its centre, leaves the distal joint short of its limit: its wall stays at 0.8
 (at the limit, 6 of 40 catalogue balls trembled through STOP, 1 at 0.8); cans were not
 measured."""
@@ -124,10 +127,9 @@ with the diagonal grasp's 0.1 rad, a ball held in the wrap still trembled throug
 REGRASP_BAND = 0.006
 """m: a cube or can this close to ``SMALL`` has other tries (:func:`grasps`): the grasp of the
 other side of ``SMALL``, then its own again. Of the 25 randomised scenes' cubes of 4.3 to
-4.8 cm (seeds 0-99), the wrap let 10 stay on the table as the hand lifted (its hook lands on
-the cube's top, not beyond its far side: the cube is as tall as the thumb wall leaves room
-for), the diagonal grasp closed with the thumb not opposite on 8, both failed on 4; tried in
-turn, wrap, diagonal, wrap, 24 of 25 are held."""
+4.8 cm (seeds 0-99), the wrap holds 22 at the first try (10 stayed on the table as the hand
+lifted before its thumb wall was set at the limit, :data:`CUBE_WALL_DISTAL`), the diagonal
+grasp 17; tried in turn, 24."""
 
 POWER_POINT = (0.036, -0.02)
 """m: where the centre of an object taken by the power grasp goes in the palm frame."""

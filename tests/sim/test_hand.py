@@ -163,6 +163,10 @@ _HELD = [
     # 4 rad/s, before the grip settled where the fingers stopped.
     *(pytest.param(seed, SceneRanges().draw(seed), id=f"randomised scene {seed}")
       for seed in (16, 22, 30, 33, 35)),
+    # Wrapped cubes of 4.1-4.2 cm whose face pushed the thumb wall's distal joint onto its
+    # limit, where it trembled at 0.05-0.15 rad/s, before the wall was set at the limit.
+    *(pytest.param(seed, SceneRanges().draw(seed), id=f"randomised scene {seed}")
+      for seed in (0, 54)),
 ]  # fmt: skip
 
 
@@ -178,17 +182,28 @@ def test_the_fingers_hold_the_lifted_cube_still(seed, scene):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", [8, 46, 82])
-def test_a_cube_the_first_grasp_leaves_on_the_table_is_grasped_at_another_try(seed):
-    """kb evaluate's cubes of 4.4-4.8 cm: the wrap's hook lands on the cube's top, and the cube
-    stayed on the table as the hand lifted ("no finger touches the object"); the hand now
-    tries the diagonal grasp, then the wrap again from where the cube lies, each judged as
-    strictly (lifted with the hand, thumb and a finger on opposing sides)."""
+def test_a_wrapped_cube_of_4_4_to_4_8_cm_is_held_as_the_hand_lifts_it(seed):
+    """kb evaluate's cubes of 4.4-4.8 cm stayed on the table as the hand lifted ("no finger
+    touches the object"): the fingers flexed the thumb wall's tip onto its limit and the cube
+    turned out of the wrap. The wall now starts at the limit and holds them."""
     scene = SceneRanges().draw(seed)
     (grasp,) = simulate(["grasp"], seed=seed, scene=scene).actions
     assert grasp.achieved, grasp.reason
-    assert grasp.measured["tries"] >= 2
     assert grasp.measured["rise"] >= 0.04
-    assert "try 1: the hand" in grasp.reason  # why the first try failed is said
+    assert "opposing sides" in grasp.reason
+
+
+@pytest.mark.slow
+def test_a_cube_the_first_grasp_leaves_on_the_table_is_grasped_at_another_try():
+    """Seed 53's 4.7 cm cube: the wrap lifts without it; the diagonal grasp, tried next from
+    where the cube lies, holds it, judged as strictly (lifted with the hand, thumb and a finger
+    on opposing sides), and the reason says why the first try failed."""
+    scene = SceneRanges().draw(53)
+    (grasp,) = simulate(["grasp"], seed=53, scene=scene).actions
+    assert grasp.achieved, grasp.reason
+    assert grasp.measured["tries"] == 2
+    assert grasp.measured["rise"] >= 0.04
+    assert "try 1: the hand" in grasp.reason
 
 
 def test_a_failing_stop_names_the_joint_and_its_speed(icub):
