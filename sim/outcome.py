@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from sim.motion import Hold, Motion, MotionResult
+from sim.world import ON_TABLE_GAP
 
 if TYPE_CHECKING:
     from sim.embodiment import Embodiment
@@ -48,9 +49,6 @@ REST_SPEED = 0.01
 REST_SPAN = 0.25
 """s the object must stay below ``REST_SPEED`` to count as at rest (a rolling sphere slows
 through zero speed only when it stops)."""
-
-ON_TABLE_GAP = 0.005
-"""m: an object whose lowest point is within this above the table's top lies on it."""
 
 PRESSED_IN = 0.01
 """m an object pressed down by the hand may sink into the table's top in the simulation (the
