@@ -83,9 +83,9 @@ def test_an_object_rolling_off_the_table_is_not_on_it():
         world.close()
 
 
-def test_an_object_still_rolling_is_judged_only_once_at_rest_or_timed_out(icub):
-    world, body = icub
-    world.client.resetBaseVelocity(world.object, (0.0, 0.3, 0.0))
+def _settled(world: World, body: ICub) -> str | None:
+    """Run the object-at-rest wait (``settle``) to its end: why it failed, None when the
+    object came to rest on the table."""
     program = settle(world)
     motion = next(program)
     elapsed = 0.0
@@ -95,8 +95,14 @@ def test_an_object_still_rolling_is_judged_only_once_at_rest_or_timed_out(icub):
         elapsed += 1 / 240
     with pytest.raises(StopIteration) as finished:
         program.send(result)
+    return finished.value.value
+
+
+def test_an_object_still_rolling_is_judged_only_once_at_rest_or_timed_out(icub):
+    world, body = icub
+    world.client.resetBaseVelocity(world.object, (0.0, 0.3, 0.0))
     # A cube slides to a stop on the table: at rest, and judged after it stopped.
-    assert finished.value.value is None
+    assert _settled(world, body) is None
     assert world.object_speed() < 0.01
 
 
@@ -109,16 +115,8 @@ def test_a_ball_rolling_on_the_table_beside_icub_comes_to_rest_within_the_timeou
     try:
         speed, radius = 0.05, 0.0175
         world.client.resetBaseVelocity(world.object, (speed, 0.0, 0.0), (0.0, speed / radius, 0.0))
-        program = settle(world)
-        motion = next(program)
-        elapsed = 0.0
-        while (result := motion.tick(body, elapsed)) is None and elapsed < motion.timeout:
-            body.apply()
-            world.step()
-            elapsed += 1 / 240
-        with pytest.raises(StopIteration) as finished:
-            program.send(result)
-        assert finished.value.value is None, finished.value.value
+        reason = _settled(world, body)
+        assert reason is None, reason
         assert object_speed(world) < REST_SPEED and table_check(world) is None
     finally:
         body.close()
