@@ -10,7 +10,7 @@ import numpy as np
 from kb.knowledge import KnowledgeBase
 from net.architecture import LevelTargets, Patterns, Probes, architecture
 from net.config import TrainingConfig
-from net.fidelity import exact_sequences, exact_sets, sequence_lengths
+from net.fidelity import Judge
 from net.results import LevelResult, TrainingRun
 
 CHUNK = 4096
@@ -55,6 +55,7 @@ def train(
     levels: list[LevelTargets] = []
     words: list[tuple[str, ...]] = []  # per level
     results: list[LevelResult] = []
+    judge = Judge(base)
     for level in base.levels:
         batch.restart()
         made = model.patterns(base, level, batch)
@@ -82,12 +83,12 @@ def train(
                 iterations=iterations,
                 curves=curves,
                 retention=batch.probe(probes),
-                exact=tuple(exact_sets(base, w, p) for w, p in zip(words, produced, strict=True)),
+                exact=tuple(judge.exact_sets(w, p) for w, p in zip(words, produced, strict=True)),
                 exact_sequence=tuple(
-                    exact_sequences(base, w, p) for w, p in zip(words, produced, strict=True)
+                    judge.exact_sequences(w, p) for w, p in zip(words, produced, strict=True)
                 ),
-                target_exact=exact_sets(base, level.words, made.reads),
-                target_exact_sequence=exact_sequences(base, level.words, made.reads),
+                target_exact=judge.exact_sets(level.words, made.reads),
+                target_exact_sequence=judge.exact_sequences(level.words, made.reads),
                 targets=made.targets,
                 outputs=batch.outputs(made.words),
                 hidden=batch.hidden_codes(),
@@ -101,7 +102,7 @@ def train(
         primitives=tuple(word.name for word in base.primitives),
         levels=tuple(results),
         weights=batch.weights(),
-        lengths=sequence_lengths(base),
+        lengths=judge.lengths,
     )
 
 

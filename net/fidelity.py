@@ -24,35 +24,52 @@ def sequence_lengths(base: KnowledgeBase) -> dict[str, int]:
     return {name: base.expansion_size(name) for level in base.levels for name in level.words}
 
 
-def expected_sequences(base: KnowledgeBase, words: Sequence[str], width: int) -> np.ndarray:
-    """(words, width): each word's expansion as output indices, padded with ``END``; a word whose
-    expansion is longer than ``width`` gets a row no output of that width can equal."""
-    outputs = {word.name: i for i, word in enumerate(base.primitives)}
-    lengths = sequence_lengths(base)
-    expected = np.full((len(words), width + 1), END, dtype=np.int64)
-    for row, word in enumerate(words):
-        if lengths[word] > width:
-            expected[row, width] = 0  # beyond any output: never equal
-            continue
-        sequence = [outputs[name] for name in base.sequence(word)]
-        expected[row, : len(sequence)] = sequence
-    return expected
+class Judge:
+    """Judges produced sequences against ``base``'s expansions; each word list's expected
+    sets and sequences are made once (a curriculum judges every learned level again after
+    each level)."""
 
+    def __init__(self, base: KnowledgeBase) -> None:
+        self.base = base
+        self.lengths = sequence_lengths(base)
+        self._outputs = {word.name: i for i, word in enumerate(base.primitives)}
+        self._sets: dict[tuple[str, ...], np.ndarray] = {}
+        self._sequences: dict[tuple[tuple[str, ...], int], np.ndarray] = {}
+        self._expansions: dict[str, list[int]] = {}
 
-def exact_sequences(base: KnowledgeBase, words: Sequence[str], produced: np.ndarray) -> np.ndarray:
-    """(networks, words): whether each produced sequence (networks, words, steps) is exactly
-    the word's expansion."""
-    width = produced.shape[-1]
-    expected = expected_sequences(base, words, width)
-    padded = np.pad(produced, [(0, 0), (0, 0), (0, 1)], constant_values=END)
-    return (padded == expected[None]).all(axis=2)
+    def expected_sequences(self, words: Sequence[str], width: int) -> np.ndarray:
+        """(words, width + 1): each word's expansion as output indices, padded with ``END``; a
+        word whose expansion is longer than ``width`` gets a row no output of that width can
+        equal."""
+        key = (tuple(words), width)
+        if key in self._sequences:
+            return self._sequences[key]
+        expected = np.full((len(words), width + 1), END, dtype=np.int64)
+        for row, word in enumerate(words):
+            if self.lengths[word] > width:
+                expected[row, width] = 0  # beyond any output: never equal
+                continue
+            if word not in self._expansions:
+                self._expansions[word] = [self._outputs[name] for name in self.base.sequence(word)]
+            expected[row, : self.lengths[word]] = self._expansions[word]
+        self._sequences[key] = expected
+        return expected
 
+    def exact_sequences(self, words: Sequence[str], produced: np.ndarray) -> np.ndarray:
+        """(networks, words): whether each produced sequence (networks, words, steps) is
+        exactly the word's expansion."""
+        expected = self.expected_sequences(words, produced.shape[-1])
+        padded = np.pad(produced, [(0, 0), (0, 0), (0, 1)], constant_values=END)
+        return (padded == expected[None]).all(axis=2)
 
-def exact_sets(base: KnowledgeBase, words: Sequence[str], produced: np.ndarray) -> np.ndarray:
-    """(networks, words): whether each produced sequence has exactly the primitives of the
-    word's expansion (order and repeats aside)."""
-    expected = expected_primitives(base, words)
-    return (as_sets(produced, expected.shape[1]) == expected[None]).all(axis=2)
+    def exact_sets(self, words: Sequence[str], produced: np.ndarray) -> np.ndarray:
+        """(networks, words): whether each produced sequence has exactly the primitives of
+        the word's expansion (order and repeats aside)."""
+        key = tuple(words)
+        if key not in self._sets:
+            self._sets[key] = expected_primitives(self.base, words)
+        expected = self._sets[key]
+        return (as_sets(produced, expected.shape[1]) == expected[None]).all(axis=2)
 
 
 def as_sets(produced: np.ndarray, n_primitives: int) -> np.ndarray:
