@@ -60,8 +60,8 @@ class Networks(Batch):
         self.clock = 0
         """Steps taken since the momentum last started from rest."""
         self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
-        self._blocked: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-        """Targets in the kernel's layout, by the ``id`` of the array they were made from."""
+        self._blocked = BlockedArrays(self._lanes)
+        """Targets in the kernel's layout."""
 
     def restart(self) -> None:
         """Let the momentum start from rest, as at the beginning of a level."""
@@ -92,7 +92,7 @@ class Networks(Batch):
         kernel.train(
             self.state,
             np.ascontiguousarray(patterns.inputs, dtype=np.int64),
-            self._kernel_targets(patterns.targets),
+            self._blocked(patterns.targets),
             np.ascontiguousarray(order, dtype=np.int64),
             self.clock,
             cfg.learning_rate,
@@ -169,19 +169,11 @@ class Networks(Batch):
             "output.bias": output_bias,
         }
 
-    def _kernel_targets(self, targets: np.ndarray) -> np.ndarray:
-        """``targets`` (networks, patterns, outputs) in the kernel's layout, made once."""
-        made = self._blocked.get(id(targets))
-        if made is None or made[0] is not targets:
-            made = (targets, blocked(np.asarray(targets, dtype=np.float64), self._lanes))
-            self._blocked[id(targets)] = made
-        return made[1]
-
     def _kernel_probes(self, probes: Probes) -> kernel.Probes:
         counts = np.bincount(probes.groups, minlength=probes.n_groups).astype(np.float64)
         return (
             np.ascontiguousarray(probes.patterns.inputs, dtype=np.int64),
-            self._kernel_targets(probes.patterns.targets),
+            self._blocked(probes.patterns.targets),
             np.ascontiguousarray(probes.groups, dtype=np.int64),
             counts,
             probes.every,
@@ -226,6 +218,26 @@ def blocked(array: np.ndarray, lanes: int) -> np.ndarray:
     padded[: len(array)] = array
     blocks = padded.reshape(-1, lanes, *array.shape[1:])
     return np.ascontiguousarray(np.moveaxis(blocks, 1, -1))
+
+
+class BlockedArrays:
+    """Arrays (networks, ...) in the kernel's layout (:func:`blocked`), each made once while
+    the array it was made from is the one asked for (a level's patterns are trained on chunk
+    after chunk); ``clear`` forgets them (a new level)."""
+
+    def __init__(self, lanes: int) -> None:
+        self.lanes = lanes
+        self._made: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def __call__(self, array: np.ndarray, dtype: type = np.float64) -> np.ndarray:
+        made = self._made.get(id(array))
+        if made is None or made[0] is not array:
+            made = (array, blocked(np.asarray(array, dtype=dtype), self.lanes))
+            self._made[id(array)] = made
+        return made[1]
+
+    def clear(self) -> None:
+        self._made.clear()
 
 
 def unblocked(array: np.ndarray, n: int) -> np.ndarray:

@@ -25,7 +25,7 @@ from kb.knowledge import KnowledgeBase, Level
 from net import kernel, recurrent_kernel
 from net.architecture import END, Architecture, Batch, LevelTargets, Patterns, Probes
 from net.config import TrainingConfig
-from net.engine import blocked, unblocked
+from net.engine import BlockedArrays, blocked, unblocked
 from net.errors import ConfigError
 from net.fidelity import sequence_lengths
 
@@ -164,9 +164,8 @@ class Sequences(Batch):
         )
         self.clock = 0
         self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
-        self._blocked: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-        """Targets and lengths in the kernel's layout, by the ``id`` of the array they were
-        made from."""
+        self._blocked = BlockedArrays(self._lanes)
+        """Targets and lengths in the kernel's layout."""
 
     def restart(self) -> None:
         recurrent_kernel.catch_up(
@@ -199,8 +198,8 @@ class Sequences(Batch):
         recurrent_kernel.train(
             self.state,
             np.ascontiguousarray(patterns.inputs, dtype=np.int64),
-            self._kernel_layout(patterns.targets, np.float64),
-            self._kernel_layout(patterns.lengths, np.int64),
+            self._blocked(patterns.targets),
+            self._blocked(patterns.lengths, np.int64),
             np.ascontiguousarray(order, dtype=np.int64),
             self.clock,
             cfg.learning_rate,
@@ -278,14 +277,6 @@ class Sequences(Batch):
             "output.bias": output_bias,
         }
 
-    def _kernel_layout(self, array: np.ndarray, dtype: type) -> np.ndarray:
-        """Targets or lengths (networks, patterns, ...) in the kernel's layout, made once."""
-        made = self._blocked.get(id(array))
-        if made is None or made[0] is not array:
-            made = (array, blocked(np.asarray(array, dtype=dtype), self._lanes))
-            self._blocked[id(array)] = made
-        return made[1]
-
     def _kernel_probes(self, probes: Probes | None) -> recurrent_kernel.Probes:
         if probes is None:
             empty = np.zeros(0, dtype=np.int64)
@@ -302,8 +293,8 @@ class Sequences(Batch):
         assert patterns.lengths is not None
         return (
             np.ascontiguousarray(patterns.inputs, dtype=np.int64),
-            self._kernel_layout(patterns.targets, np.float64),
-            self._kernel_layout(patterns.lengths, np.int64),
+            self._blocked(patterns.targets),
+            self._blocked(patterns.lengths, np.int64),
             np.ascontiguousarray(probes.groups, dtype=np.int64),
             probes.n_groups,
             probes.every,
