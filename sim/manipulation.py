@@ -227,11 +227,12 @@ def grasp(body: Embodiment) -> Program:
     if body.holding():
         return (yield from _lift(body))
     earlier: list[str] = []
-    for attempt in range(body.grasp_count()):
+    tries = body.grasp_count()
+    for attempt in range(tries):
         body.grasp_attempt = attempt
         failure = yield from _take_hold(body)
         outcome = Outcome(False, f"grasp: {failure}") if failure else (yield from _lift(body))
-        if outcome.achieved or not world.object_on_table() or attempt + 1 == body.grasp_count():
+        if outcome.achieved or not world.object_on_table() or attempt + 1 == tries:
             break
         earlier.append(f"try {attempt + 1}: {outcome.reason.removeprefix('grasp: ')}")
     measured = {**outcome.measured, "tries": float(len(earlier) + 1)}
