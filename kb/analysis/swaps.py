@@ -95,14 +95,10 @@ def _dominators_of(
             return 0  # it defines itself: only it breaks that cycle
         if not grounded[u]:
             latest = max(latest, place[u])
-    # The words reachable from v's words through words no later than its last definer.
-    count = 0
-    for i in range(out_start[v], out_start[v + 1]):
-        w = out_nodes[i]
-        if not grounded[w] and place[w] <= latest and stamp[w] != mark:
-            stamp[w] = mark
-            region[count] = w
-            count += 1
+    # The words reachable from v's words through words no later than its last definer (the
+    # search starts from v, which is grounded and so never reached again: region[0]).
+    region[0] = v
+    count = 1
     head = 0
     while head < count:
         u = region[head]
@@ -113,12 +109,12 @@ def _dominators_of(
                 stamp[w] = mark
                 region[count] = w
                 count += 1
-    if count == 0:
+    if count == 1:
         return -1
     # The words reached, in topological order: a scan of the order between the first and the
     # last of them (cheaper than sorting them: they fill most of that stretch).
     earliest = latest
-    for k in range(count):
+    for k in range(1, count):
         earliest = min(earliest, place[region[k]])
     idom[v] = v
     depth[v] = 0
