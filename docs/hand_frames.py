@@ -49,8 +49,9 @@ class Moments:
 def main() -> None:
     scene = Scene()
     assert scene.object is not None
-    start = scene.object.place(np.random.default_rng(0))
-    world = World(scene, start)
+    centre = scene.arrange(0)["object"]
+    start = centre[:2]
+    world = World(scene, centre)
     body = ICub(world)
     for _ in range(SETTLE_STEPS):  # as a simulator does before its first episode
         body.apply()

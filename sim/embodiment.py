@@ -20,7 +20,7 @@ from sim.face import Face
 from sim.gaze import Gaze
 from sim.kinematics import Kinematics, Pose
 from sim.motion import JointMove, Motion
-from sim.scene import Scene
+from sim.scene import Point, Scene
 from sim.world import World
 
 LINE_STEP = 0.01
@@ -38,7 +38,12 @@ CONTACT_MARGIN = 0.003
 
 
 class Unreachable(Exception):
-    """A hand target the arm cannot reach; the motor program turns it into a failed outcome."""
+    """A hand target the arm cannot reach; the motor program turns it into a failed outcome.
+    ``crowded``: what is in the way is another object of the scene (a neighbour)."""
+
+    def __init__(self, message: str, crowded: bool = False) -> None:
+        super().__init__(message)
+        self.crowded = crowded
 
 
 @dataclass(frozen=True)
@@ -106,7 +111,7 @@ class Embodiment(ABC):
         self.arm = np.array([self.index[name] for name in self.arm_joints()])
         self.idle_links = [int(self.movable[self.index[name]]) for name in self.idle_joints()]
         self.kinematics = self._kinematics()
-        self.kinematics.add_obstacles(world.scene)
+        self.kinematics.add_obstacles(world)
         self.face = self._face()
         self.gaze = Gaze(self, self.head_joints(), self.trunk_joints())
         self.apply()
@@ -249,16 +254,18 @@ class Embodiment(ABC):
         starts with nothing in hand. Nothing to do for a hand that holds by contact only."""
         return None
 
-    def restart(self, scene: Scene, object_start: tuple[float, float] | None) -> None:
+    def restart(
+        self, scene: Scene, starts: dict[str, Point] | None, target: str | None = None
+    ) -> None:
         """Start a new episode in the same world: the world back to its remembered state with
-        ``scene``'s object at ``object_start``, the robot at home, the face neutral; the
-        episode then runs exactly as in a newly built world."""
+        ``scene``'s objects at ``starts`` (``target`` the one acted on), the robot at home, the
+        face neutral; the episode then runs exactly as in a newly built world."""
         self._let_go()
         self.seen = None
         self.grasp_attempt = 0
-        self.world.restart(scene, object_start)
+        self.world.restart(scene, starts, target)
         self.targets = self.home_targets.copy()
-        self.kinematics.set_object(scene)
+        self.kinematics.set_objects(self.world)
         self.face.reset()
         self.apply()
 
@@ -361,10 +368,7 @@ class Embodiment(ABC):
         """
         q = self.targets.copy()
         here = self.kinematics.tool_pose(q)
-        if self.world.object is not None:
-            self.kinematics.place_object(
-                self.client.getBasePositionAndOrientation(self.world.object)
-            )
+        self.kinematics.follow(self.world)
         moves = []
         for step in steps:
             count = max(1, int(np.ceil(np.linalg.norm(step.target[0] - here[0]) / LINE_STEP)))
@@ -384,7 +388,9 @@ class Embodiment(ABC):
                 blocked = self.blocked(solution.positions, step.approach)
                 if blocked:
                     where = ", ".join(f"{value:.2f}" for value in point[0])
-                    raise Unreachable(f"{step.description}: at ({where}) {blocked}")
+                    raise Unreachable(
+                        f"{step.description}: at ({where}) {blocked}", "neighbour" in blocked
+                    )
                 q = solution.positions
                 path.append(q[self.arm])
             here = step.target

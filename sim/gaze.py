@@ -162,10 +162,7 @@ class Gaze:
         from sim.embodiment import Unreachable
 
         body = self.body
-        if body.world.object is not None:  # the twin's object where the real one is now
-            body.kinematics.place_object(
-                body.client.getBasePositionAndOrientation(body.world.object)
-            )
+        body.kinematics.follow(body.world)  # the twin's objects where the real ones are now
         q = body.targets.copy()
         for move in moves:
             q[move.joints] = move.path[-1]

@@ -194,9 +194,9 @@ class Hand:
         released on the table rolled on and failed RELEASE's "at rest" check.
         """
         world = self.body.world
-        if world.object is None or world.scene.object is None:
+        if world.object is None or world.target is None:
             return
-        if world.scene.object.shape not in ROLLING_SHAPES:
+        if world.target.shape not in ROLLING_SHAPES:
             self.client.changeDynamics(world.object, -1, frictionAnchor=1)
 
     def palm_links(self) -> tuple[int, ...]:

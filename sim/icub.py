@@ -37,7 +37,7 @@ from sim.hand import (
 from sim.kinematics import Kinematics, Pose
 from sim.motion import Instant, Motion
 from sim.preshape import grasp_for, grasps, known_object
-from sim.scene import Scene
+from sim.scene import Point, Scene
 from sim.world import World
 
 PELVIS_HEIGHT = 0.60
@@ -217,8 +217,8 @@ class ICub(Embodiment):
         else:
             turns, tilts = (4, 3, 2, 1, 0, 5), (0.0,)
         yaws = [direction + turn * np.pi / 8 for turn in turns]
-        spec = self.world.scene.object
-        if use == "grasp" and spec is not None and spec.shape == "cube":
+        spec = self.world.target
+        if use == "grasp" and spec is not None and spec.shape in ("cube", "box"):
             assert self.world.object is not None
             orientation = self.client.getBasePositionAndOrientation(self.world.object)[1]
             spin = self.client.getEulerFromQuaternion(orientation)[2]
@@ -297,9 +297,11 @@ class ICub(Embodiment):
             return motions
         return [*motions, Instant("fix the object to the palm", self._fix)]
 
-    def restart(self, scene: Scene, object_start: tuple[float, float] | None) -> None:
+    def restart(
+        self, scene: Scene, starts: dict[str, Point] | None, target: str | None = None
+    ) -> None:
         self.forces = self._forces()
-        super().restart(scene, object_start)
+        super().restart(scene, starts, target)
         self.hand.free()
         self.hand.prepare_object()
 

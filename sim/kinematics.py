@@ -16,8 +16,7 @@ import numpy as np
 
 from groundwork.native import native_output_silenced
 from sim.physics import connect
-from sim.scene import Scene
-from sim.world import build_object, build_table
+from sim.world import World, build_object, build_table
 
 STALL = 3
 """Rounds without progress after which the solver gives up on a target."""
@@ -92,6 +91,7 @@ class Kinematics:
         self.lean = list(lean) if lean is not None else None
         self._weights = self.damping
         self.obstacles: dict[str, int] = {}
+        self._copies: dict[str, int] = {}
         assert len(self.damping) == len(self.movable), "one damping value per movable joint"
         assert self.lean is None or len(self.lean) == len(self.movable)
 
@@ -123,21 +123,29 @@ class Kinematics:
         """Disconnect the twin's client."""
         self.client.disconnect()
 
-    def add_obstacles(self, scene: Scene) -> None:
-        """Copy the scene's table (and its object, if any) into the twin, for ``contacts``."""
-        self.obstacles["table"] = build_table(self.client, scene)
-        self.set_object(scene)
+    def add_obstacles(self, world: World) -> None:
+        """Copy the world's table (and its objects) into the twin, for ``contacts``."""
+        self.obstacles["table"] = build_table(self.client, world.scene)
+        self.set_objects(world)
 
-    def set_object(self, scene: Scene) -> None:
-        """Make the twin's object the one of ``scene`` (none if it has none)."""
-        if "object" in self.obstacles:
-            self.client.removeBody(self.obstacles.pop("object"))
-        if scene.object is not None:
-            self.obstacles["object"] = build_object(self.client, scene, (0.0, 0.0))
+    def set_objects(self, world: World) -> None:
+        """Make the twin's objects those of ``world``: the one acted on is the obstacle
+        ``object``, each other one ``neighbour 'NAME'``."""
+        for name in [name for name in self.obstacles if name != "table"]:
+            self.client.removeBody(self.obstacles.pop(name))
+        self._copies: dict[str, int] = {}
+        for name, body in world.bodies.items():
+            spec = world.scene.named(name)
+            assert spec is not None
+            obstacle = "object" if body == world.object else f"neighbour {name!r}"
+            self.obstacles[obstacle] = build_object(self.client, spec, (0.0, 0.0, 0.0))
+            self._copies[obstacle] = body
 
-    def place_object(self, pose: Pose) -> None:
-        """Put the twin's object where the real one is."""
-        self.client.resetBasePositionAndOrientation(self.obstacles["object"], *pose)
+    def follow(self, world: World) -> None:
+        """Put the twin's objects where the real ones are now."""
+        for obstacle, body in self._copies.items():
+            pose = world.client.getBasePositionAndOrientation(body)
+            self.client.resetBasePositionAndOrientation(self.obstacles[obstacle], *pose)
 
     def contacts(
         self, positions: np.ndarray, links: Sequence[int], margin: float

@@ -64,12 +64,22 @@ def _object_half(body: Embodiment) -> float:
     return known[1] / 2
 
 
+def _object_rise(body: Embodiment) -> float:
+    """Half the object's height as the robot knows it: its known half-size, scaled by the
+    height over the width as the scene gives them (a tall can, a flat box)."""
+    spec = body.world.target
+    assert spec is not None
+    return _object_half(body) * (spec.extents[2] / spec.width)
+
+
 def raise_hand(body: Embodiment, then: np.ndarray | None = None) -> Step:
-    """Lift the hand straight up, as it is turned now, until it clears the object and the
-    table (also when turned as ``then``, the orientation of the step after)."""
+    """Lift the hand straight up, as it is turned now, until it clears the object where it
+    started, the other objects and the table (also when turned as ``then``, the orientation
+    of the step after)."""
     position, orientation = body.kinematics.tool_pose(body.targets)
-    table = body.world.scene.table.height
-    top = table + (2 * _object_half(body) if body.world.scene.object else 0.0)
+    world = body.world
+    top = world.support + 2 * _object_rise(body) if world.target else world.scene.table.height
+    top = max(top, world.neighbours_top()) if world.others else top
     bottom = max(body.extent(turn, -UP) for turn in (orientation, then) if turn is not None)
     height = max(position[2], top + bottom + CLEARANCE)
     target = (np.array([position[0], position[1], height]), orientation)
@@ -99,7 +109,9 @@ def _try_orientations(
     body: Embodiment, use: str, direction: float, steps: Callable[[np.ndarray], list[Step]]
 ) -> list[JointMove]:
     """The moves of the first hand orientation for which every step is reachable; leaning
-    only if none is reachable without."""
+    only if none is reachable without. If none is, the reason is the last orientation's, or
+    the first that another object of the scene was in the way of (what a crowded table
+    stopped)."""
     failure = Unreachable(f"no hand orientation reaches for {use}")
     for lean in _leanings(body):
         for orientation in body.hand_orientations(use, direction):
@@ -107,7 +119,7 @@ def _try_orientations(
                 with body.kinematics.leaning(lean):
                     return body.plan(steps(orientation))
             except Unreachable as error:
-                failure = error
+                failure = failure if failure.crowded else error
     raise failure
 
 
@@ -169,15 +181,15 @@ def _sweep(body: Embodiment, sign: float, name: str) -> list[JointMove]:
     world = body.world
     centre = world.object_position()
     radial, direction = _radial(body)
-    half = _object_half(body)
-    table = world.scene.table.height
+    half, rise = _object_half(body), _object_rise(body)
+    table = world.support
 
     def steps(orientation: np.ndarray) -> list[Step]:
         bottom = body.extent(orientation, -UP)
         # What meets the object is the part of the hand below the object's top.
-        lead = body.extent(orientation, sign * radial, below=2 * half - bottom - TABLE_MARGIN)
+        lead = body.extent(orientation, sign * radial, below=2 * rise - bottom - TABLE_MARGIN)
         low = table + bottom + TABLE_MARGIN
-        high = table + 2 * half + bottom + CLEARANCE
+        high = table + 2 * rise + bottom + CLEARANCE
         contact = centre - sign * radial * (half + lead)
         start = np.array([*(contact - sign * radial * GAP)[:2], low])
         end = np.array([*(contact + sign * radial * TRAVEL[sign])[:2], low])
@@ -204,7 +216,7 @@ def _slide_held(body: Embodiment, sign: float, name: str) -> list[JointMove]:
     world = body.world
     radial, direction = _radial(body)
     position, orientation = body.kinematics.tool_pose(body.targets)
-    drop = world.object_position()[2] - _object_half(body) - world.scene.table.height
+    drop = world.object_position()[2] - _object_rise(body) - world.support
     down = position - UP * drop
     room = _room(body, sign * radial) - _object_half(body) - SUPPORT_MARGIN
     travel = min(TRAVEL[sign], room)
@@ -353,7 +365,7 @@ def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
     world = body.world
     centre = world.object_position()
     _, direction = _radial(body)
-    top = centre[2] + _object_half(body)
+    top = centre[2] + _object_rise(body)
     depth, stop_early = body.grasp_descent(_object_half(body))
 
     def steps(orientation: np.ndarray) -> list[Step]:
@@ -396,7 +408,7 @@ def release(body: Embodiment) -> Program:
     moves: list[Motion] = []
     if held:
         position, orientation = body.kinematics.tool_pose(body.targets)
-        drop = world.object_position()[2] - _object_half(body) - world.scene.table.height
+        drop = world.object_position()[2] - _object_rise(body) - world.support
         try:
             moves += _plan(
                 body,

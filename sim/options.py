@@ -27,7 +27,10 @@ class RunOptions:
     """Places the object: ``numpy.random.default_rng(seed)`` within the scene's region (None
     draws fresh entropy); the same seed gives the same episode, bit for bit."""
     scene: Scene | None = None
-    """The table, object and viewer (None: the default scene)."""
+    """The table, objects and viewer (None: the default scene)."""
+    object: str | None = None
+    """The name of the scene's object the words act on (None: the first listed); the others
+    are judged too (:mod:`sim.neighbours`)."""
     gui: bool = False
     """PyBullet's window, in real time."""
     stop_on_failure: bool = False

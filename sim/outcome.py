@@ -77,9 +77,9 @@ class Settling(Hold):
 
 def object_speed(world: World) -> float:
     """The larger of the object's linear (m/s) and angular (rad/s, times its half-size) speeds."""
-    assert world.object is not None and world.scene.object is not None
+    assert world.object is not None and world.target is not None
     linear, angular = world.client.getBaseVelocity(world.object)
-    half = world.scene.object.size / 2
+    half = max(world.target.extents) / 2
     return float(max(np.linalg.norm(linear), np.linalg.norm(angular) * half))
 
 

@@ -326,12 +326,11 @@ def put_back(world: World, start: tuple[float, float]) -> str | None:
     x, y, z = world.object_position()
     moving = f"on the table, still moving at {speed:.3f} m/s"
     where = moving if off_table is None else "off the table"
-    spec = world.scene.object
+    spec = world.target
     assert spec is not None
     client: Any = world.client
-    client.resetBasePositionAndOrientation(
-        world.object, (start[0], start[1], world.scene.table.height + spec.size / 2), (0, 0, 0, 1)
-    )
+    height = world.scene.table.height + spec.extents[2] / 2
+    client.resetBasePositionAndOrientation(world.object, (*start, height), (0, 0, 0, 1))
     client.resetBaseVelocity(world.object, (0, 0, 0), (0, 0, 0))
     return (
         f"the object was {where} at ({x:.2f}, {y:.2f}, {z:.2f}) after PERCEIVE; the experimenter"

@@ -158,11 +158,14 @@ class Grasp:
 
 def known_object(body: Embodiment) -> tuple[str, float] | None:
     """The object's shape and size as the robot knows them: as its camera measured them, if it
-    looked, otherwise as the scene gives them; None without an object."""
+    looked, otherwise as the scene gives them (a box as the cube of its narrower side); None
+    without an object."""
     if body.seen is not None:
         return body.seen
-    spec = body.world.scene.object
-    return (spec.shape, spec.size) if spec is not None else None
+    spec = body.world.target
+    if spec is None:
+        return None
+    return ("cube" if spec.shape == "box" else spec.shape, spec.width)
 
 
 def choose(shape: str, size: float) -> Grasp:

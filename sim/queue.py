@@ -5,7 +5,8 @@ drops what has not run. ``run()`` is the step loop: it runs the head of the queu
 step at a time, motion after motion until the program is over (each motion ends when it is
 done within tolerance or its timeout passes), records the program's checked outcome, then
 takes the next action. From a GRASP to its RELEASE the hold watch (:mod:`sim.hold`) checks
-after every step that the object is still in the hand, and judges each outcome knowing it.
+after every step that the object is still in the hand, and judges each outcome knowing it;
+every outcome is judged on the other objects of the scene too (:mod:`sim.neighbours`).
 
 While a program works on the object (:data:`sim.gaze.LOOKS_AT_OBJECT`), the gaze runs beside
 it, as iCub's gaze controller runs beside its arm controller: at the start of every motion the
@@ -26,6 +27,7 @@ from sim.errors import UnknownMotorProgramError
 from sim.gaze import LOOKS_AT_OBJECT
 from sim.hold import HoldWatch
 from sim.motion import Hold, Motion, MotionResult
+from sim.neighbours import NeighbourWatch
 from sim.outcome import Outcome, Program
 from sim.programs import MOTOR_PROGRAMS
 from sim.world import World
@@ -59,6 +61,7 @@ class ActionQueue:
         self._look: Motion | None = None
         self._look_started = 0.0
         self.hold = HoldWatch(body)
+        self.neighbours = NeighbourWatch(world)
 
     def __len__(self) -> int:
         return len(self._queue)
@@ -97,7 +100,9 @@ class ActionQueue:
                 _wait(item.wait) if item.wait is not None else MOTOR_PROGRAMS[item.name](self.body)
             )
             self.hold.begin(item.name)
+            self.neighbours.begin()
             outcome = self.hold.judge(self._drive(program, looks=item.name in LOOKS_AT_OBJECT))
+            outcome = self.neighbours.judge(item.name, outcome)
             done = [
                 ActionRecord(
                     item.name,

@@ -16,8 +16,6 @@ from dataclasses import replace
 from types import TracebackType
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from groundwork.files import atomic_path
 from sim.assets import cache_dir
 from sim.episode import ActionRecord, Episode
@@ -60,7 +58,7 @@ class Simulator:
         self.robot = robot
         self.scene = scene or Scene()
         self.gui = gui
-        self.world: World = World(self.scene.model_copy(update={"object": None}), None, gui=gui)
+        self.world: World = World(self.scene.without_objects(), None, gui=gui)
         try:
             options = {"hand": hand} if hand is not None else {}
             self.body: Embodiment = factory(self.world, self_collision=self_collision, **options)
@@ -98,12 +96,14 @@ class Simulator:
         trajectory: bool = False,
         on_action: Callable[[ActionRecord], None] | None = None,
         restart: bool = True,
+        target: str | None = None,
     ) -> Episode:
-        """Run ``plan`` with the object of ``scene`` (default: the simulator's) placed by
-        ``numpy.random.default_rng(seed)`` (``None`` draws fresh entropy). Without
-        ``restart`` the episode continues the world as the last one left it (robot, object
-        and clock; ``scene`` must then be None, ``seed`` only names the episode, and
-        ``object_start`` is where the object is now).
+        """Run ``plan`` on the object called ``target`` (None: the first) among the objects
+        of ``scene`` (default: the simulator's), placed by ``numpy.random.default_rng(seed)``
+        (``None`` draws fresh entropy). Without ``restart`` the episode continues the world as
+        the last one left it (robot, objects and clock; ``scene`` and ``target`` must then be
+        None, ``seed`` only names the episode, and ``object_start`` is where the object is
+        now).
 
         ``observers`` see the world after every physics step (cameras, recorders);
         ``trajectory`` records joints, hand and object; ``on_action`` is called with each
@@ -119,10 +119,13 @@ class Simulator:
                 raise UsageError(
                     "a simulator keeps the table it was built with; build another for this scene"
                 )
-            start = object_start(scene, seed)
-            self.body.restart(scene, start)
+            scene.named(target)  # an unknown name fails here, before anything moves
+            starts = scene.arrange(seed)
+            self.body.restart(scene, starts, target)
+            name = self.world.target_name
+            start = None if name is None else (starts[name][0], starts[name][1])
         else:
-            assert scene is None, "a continued episode keeps the world's scene"
+            assert scene is None and target is None, "a continued episode keeps its world"
             start = self._object_now()
         tracker = TrajectoryRecorder() if trajectory else None
         watching: list[Observer] = [*observers, *([tracker] if tracker else [])]
@@ -183,11 +186,16 @@ def _world_digest(world: World, setup: tuple[object, ...]) -> str:
     return hashlib.sha256(repr(parts).encode()).hexdigest()[:24]
 
 
-def object_start(scene: Scene, seed: int | None) -> tuple[float, float] | None:
-    """Where ``seed`` places the object of ``scene`` (None: the table is empty)."""
-    if scene.object is None:
+def object_start(
+    scene: Scene, seed: int | None, target: str | None = None
+) -> tuple[float, float] | None:
+    """Where ``seed`` places the object called ``target`` (None: the first) of ``scene``, as
+    (x, y) (None: the table is empty)."""
+    spec = scene.named(target)
+    if spec is None:
         return None
-    return scene.object.place(np.random.default_rng(seed))
+    x, y, _ = scene.arrange(seed)[str(spec.name)]
+    return (x, y)
 
 
 def check_plan(plan: Sequence[str]) -> None:
@@ -208,8 +216,8 @@ def simulate(
 
     ``on_action`` gets each action's record as soon as it is over. With ``simulator`` the
     episode continues that simulator's world as its last episode left it, without restarting
-    it (the options' ``robot``, ``scene``, ``gui``, ``self_collision`` and ``hand`` are then
-    the simulator's).
+    it (the options' ``robot``, ``scene``, ``object``, ``gui``, ``self_collision`` and
+    ``hand`` are then the simulator's).
 
     >>> episode = simulate(["smile", "stop"], RunOptions(seed=1))
     >>> [(action.name, action.achieved) for action in episode.actions]
@@ -238,6 +246,7 @@ def simulate(
         episode = simulator.run(
             plan, options.seed, stop_on_failure=options.stop_on_failure, observers=observers,
             trajectory=options.trajectory, on_action=on_action, restart=restart,
+            target=options.object if restart else None,
         )  # fmt: skip
     if recorder is None:
         return episode

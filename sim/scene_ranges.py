@@ -14,6 +14,11 @@ keep the defaults shown (the default distribution)::
       region: {x: [0.24, 0.28], y: [-0.16, -0.10]}   # the object's place, uniform
       colour: [0.85, 0.1, 0.1, 1]
 
+With ``clutter`` (``kb evaluate --clutter N``) the scene of seed k is the same scene with N
+more objects around the object acted on (:data:`CLUTTER`: cubes and cans, 3 to 6 cm, on the
+table within the arm's reach, each side at least ``CLUTTER_GAP`` from every other object's),
+drawn from ``numpy.random.default_rng([k, 1])`` so that the object acted on is the same.
+
 Each range is [low, high] (equal ends fix the value) and stays within what a scene allows
 (:class:`sim.scene.SceneObject`). The default region is within iCub's reach for every word:
 the arm reaches above an object near the body, and the far end of a push, with the torso
@@ -73,8 +78,9 @@ class SceneRanges(_Frozen):
             raise ValueError("the object's region lies outside the table top")
         return self
 
-    def draw(self, seed: int) -> Scene:
-        """The scene of ``seed``: every property of the object drawn within its range.
+    def draw(self, seed: int, clutter: int = 0) -> Scene:
+        """The scene of ``seed``: every property of the object drawn within its range, and
+        ``clutter`` more objects around it (the first, named ``object``, is acted on).
 
         >>> ranges = SceneRanges()
         >>> ranges.draw(3) == ranges.draw(3), ranges.draw(3) == ranges.draw(4)
@@ -96,7 +102,61 @@ class SceneRanges(_Frozen):
             region=region,
             position=(float(x), float(y)),
         )
-        return Scene(table=self.table, object=drawn, viewer=self.viewer)
+        if not clutter:
+            return Scene(table=self.table, object=drawn, viewer=self.viewer)
+        named = drawn.model_copy(update={"name": "object"})
+        return Scene(table=self.table, objects=_cluttered(named, clutter, seed), viewer=self.viewer)
+
+
+CLUTTER = ObjectRanges(
+    shapes=("cube", "cylinder"),
+    size=(0.03, 0.06),
+    region=Region(x=(0.2, 0.36), y=(-0.26, 0.06)),
+    colour=(0.2, 0.45, 0.85, 1.0),
+)
+"""What the extra objects of a cluttered scene are drawn from (within reach of the right
+arm, around the default region)."""
+
+CLUTTER_GAP = 0.015
+"""m at least between the sides of any two objects of a cluttered scene (their bounding
+circles), as between two cubes 1.5 cm apart."""
+
+CLUTTER_TRIES = 1000
+
+
+def _cluttered(target: SceneObject, count: int, seed: int) -> tuple[SceneObject, ...]:
+    """``target`` and ``count`` objects drawn from ``CLUTTER`` around it, none closer to
+    another than ``CLUTTER_GAP``."""
+    rng = np.random.default_rng([seed, 1])
+    placed = [target]
+    for index in range(count):
+        for _ in range(CLUTTER_TRIES):
+            size = float(rng.uniform(*CLUTTER.size))
+            x, y = rng.uniform(
+                (CLUTTER.region.x[0], CLUTTER.region.y[0]),
+                (CLUTTER.region.x[1], CLUTTER.region.y[1]),
+            )
+            candidate = SceneObject(
+                name=f"clutter{index + 1}",
+                shape=CLUTTER.shapes[int(rng.integers(len(CLUTTER.shapes)))],
+                size=size,
+                mass=float(rng.uniform(*CLUTTER.mass)),
+                friction=float(rng.uniform(*CLUTTER.friction)),
+                colour=CLUTTER.colour,
+                position=(float(x), float(y)),
+            )
+            if all(_apart(candidate, other) for other in placed):
+                placed.append(candidate)
+                break
+        else:
+            raise ValueError(f"no room on the table for {count} more objects around the object")
+    return tuple(placed)
+
+
+def _apart(one: SceneObject, other: SceneObject) -> bool:
+    assert one.position is not None and other.position is not None
+    reach = (one.width + other.width) / np.sqrt(2) + CLUTTER_GAP
+    return bool(np.hypot(*np.subtract(one.position, other.position)) >= reach)
 
 
 def load_scene_ranges(path: Path) -> SceneRanges:

@@ -1,5 +1,5 @@
-"""The physical world: floor, table and object in one PyBullet client, and what can be asked of
-the object (where it is, whether it rests on the table)."""
+"""The physical world: floor, table and objects in one PyBullet client, and what can be asked of
+the object the robot acts on (where it is, whether it rests on the table)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from sim.physics import TIMESTEP, connect, import_pybullet
-from sim.scene import Scene
+from sim.scene import FLOOR, Point, Scene, SceneObject
 
 ON_TABLE_GAP = 0.005
 """m: an object whose lowest point is this close above the table top lies on it."""
@@ -17,16 +17,22 @@ TABLE_COLOUR = (0.62, 0.45, 0.28, 1.0)
 
 
 class World:
-    """A PyBullet client holding the floor, a table and the scene's object.
+    """A PyBullet client holding the floor, a table and the scene's objects.
 
-    ``object_start`` is the object's (x, y) on the table: drawn by the caller from a seeded
-    generator, so the same seed builds the same world. A world can be used for many episodes:
-    :meth:`remember` keeps its state (bodies, joints, contacts) once the robot is loaded, and
-    :meth:`restart` returns to it with a new object, exactly as if everything was built anew.
+    ``starts`` are the objects' centres by name (:meth:`sim.scene.Scene.arrange`, from a
+    seeded generator, so the same seed builds the same world); ``target`` names the one the
+    robot acts on (None: the first), :attr:`object` its body, :attr:`others` the rest's. A
+    world can be used for many episodes: :meth:`remember` keeps its state (bodies, joints,
+    contacts) once the robot is loaded, and :meth:`restart` returns to it with new objects,
+    exactly as if everything was built anew.
     """
 
     def __init__(
-        self, scene: Scene, object_start: tuple[float, float] | None, gui: bool = False
+        self,
+        scene: Scene,
+        starts: dict[str, Point] | None,
+        target: str | None = None,
+        gui: bool = False,
     ) -> None:
         self.scene = scene
         self.client: Any = connect(gui)
@@ -39,29 +45,43 @@ class World:
             self.client.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0)
         self.floor = self.client.loadURDF("plane.urdf")
         self.table = build_table(self.client, scene)
-        self.object: int | None = None
         self._remembered: int | None = None
-        if scene.object is not None and object_start is not None:
-            self.object = build_object(self.client, scene, object_start)
+        self._place(scene, starts, target)
+
+    def _place(self, scene: Scene, starts: dict[str, Point] | None, target: str | None) -> None:
+        self.target: SceneObject | None = scene.named(target) if starts is not None else None
+        self.bodies: dict[str, int] = {
+            str(spec.name): build_object(self.client, spec, starts[str(spec.name)])
+            for spec in (scene.placed if starts is not None else ())
+        }
+        self.target_name = None if self.target is None else str(self.target.name)
+        self.object: int | None = self.bodies.get(str(self.target_name))
+        self.others = {name: body for name, body in self.bodies.items() if body != self.object}
+        self.support = scene.table.height
+        """The height of the surface the target rested on at the start (m)."""
+        if self.target is not None and self.target.on is not None and starts is not None:
+            below = scene.named(self.target.on) if self.target.on != FLOOR else None
+            on = starts[self.target.on][2] + below.extents[2] / 2 if below is not None else 0.0
+            self.support = on
 
     def remember(self) -> None:
-        """Keep the state now, without the object, as the start of every :meth:`restart`."""
-        assert self.object is None, "remember the world before the object is placed"
+        """Keep the state now, without objects, as the start of every :meth:`restart`."""
+        assert not self.bodies, "remember the world before the objects are placed"
         self._remembered = self.client.saveState()
 
-    def restart(self, scene: Scene, object_start: tuple[float, float] | None) -> None:
-        """Back to the remembered state, clock at 0, with ``scene``'s object at ``object_start``
+    def restart(
+        self, scene: Scene, starts: dict[str, Point] | None, target: str | None = None
+    ) -> None:
+        """Back to the remembered state, clock at 0, with ``scene``'s objects at ``starts``
         (built last, as in a new world). The table must be the one the world was built with."""
         assert self._remembered is not None, "restart needs a remembered state"
         assert scene.table == self.scene.table, "a world keeps its table"
-        if self.object is not None:
-            self.client.removeBody(self.object)
-            self.object = None
+        for body in self.bodies.values():
+            self.client.removeBody(body)
         self.client.restoreState(self._remembered)
         self.scene = scene
         self.steps = 0
-        if scene.object is not None and object_start is not None:
-            self.object = build_object(self.client, scene, object_start)
+        self._place(scene, starts, target)
 
     @property
     def time(self) -> float:
@@ -90,13 +110,22 @@ class World:
         return float(np.linalg.norm(self.client.getBaseVelocity(self.object)[0]))
 
     def object_on_table(self) -> bool:
-        """Whether the object lies on the table top: above it, its lowest point within
-        ``ON_TABLE_GAP`` of the top (a held object set down counts, as it should)."""
+        """Whether the object lies on the table top (or, stacked, on the surface it started
+        on): above it, its lowest point within ``ON_TABLE_GAP`` of the top (a held object set
+        down counts, as it should)."""
         assert self.object is not None
         x, y, _ = self.object_position()
         bottom = self.client.getAABB(self.object)[0][2]
-        gap = bottom - self.scene.table.height
-        return self.scene.table.covers(x, y) and gap < ON_TABLE_GAP
+        gap = bottom - self.support
+        return (self.scene.table.covers(x, y) or self.support != self.scene.table.height) and (
+            gap < ON_TABLE_GAP
+        )
+
+    def neighbours_top(self) -> float:
+        """The height of the highest point of the objects other than the target (m; the
+        table's height when there are none)."""
+        tops = [self.client.getAABB(body)[1][2] for body in self.others.values()]
+        return max(tops, default=self.scene.table.height)
 
     def distance_from(self, origin: tuple[float, float]) -> float:
         """Horizontal distance of the object's centre from ``origin`` (x, y)."""
@@ -142,37 +171,36 @@ def build_table(client: Any, scene: Scene) -> int:
     )
 
 
-def build_object(client: Any, scene: Scene, start: tuple[float, float]) -> int:
-    """The object of ``scene``, resting on the table at ``start``, in ``client``."""
+def build_object(client: Any, spec: SceneObject, centre: Point) -> int:
+    """The object ``spec`` with its centre at ``centre``, upright, in ``client``."""
     pybullet = import_pybullet()
-    spec = scene.object
-    assert spec is not None
     half = spec.size / 2
-    if spec.shape == "cube":
-        shapes = _box(client, (half, half, half), spec.colour)
+    if spec.shape in ("cube", "box"):
+        shapes = _box(client, tuple(side / 2 for side in spec.extents), spec.colour)
     elif spec.shape == "sphere":
         shapes = (
             client.createCollisionShape(pybullet.GEOM_SPHERE, radius=half),
             client.createVisualShape(pybullet.GEOM_SPHERE, radius=half, rgbaColor=spec.colour),
         )
     else:
+        height = spec.extents[2]
         shapes = (
-            client.createCollisionShape(pybullet.GEOM_CYLINDER, radius=half, height=spec.size),
+            client.createCollisionShape(pybullet.GEOM_CYLINDER, radius=half, height=height),
             client.createVisualShape(
-                pybullet.GEOM_CYLINDER, radius=half, length=spec.size, rgbaColor=spec.colour
+                pybullet.GEOM_CYLINDER, radius=half, length=height, rgbaColor=spec.colour
             ),
         )
     body = client.createMultiBody(
         baseMass=spec.mass,
         baseCollisionShapeIndex=shapes[0],
         baseVisualShapeIndex=shapes[1],
-        basePosition=(start[0], start[1], scene.table.height + half),
+        basePosition=centre,
     )
     client.changeDynamics(
         body,
         -1,
         lateralFriction=spec.friction,
         spinningFriction=0.001,
-        rollingFriction=0.0005 if spec.shape != "cube" else 0.0,
+        rollingFriction=0.0 if spec.shape in ("cube", "box") else 0.0005,
     )
     return body

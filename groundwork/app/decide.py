@@ -166,11 +166,12 @@ def _record(simulator: Simulator, plan: list[str], scene: Scene, options: RunOpt
     from sim.recording import FrameRecorder
 
     if options.frames is None and options.video is None:
-        return simulator.run(plan, options.seed, scene=scene)
+        return simulator.run(plan, options.seed, scene=scene, target=options.object)
     recorder = FrameRecorder(options.camera, options.frames, options.video, size=options.size,
                              force=options.force)  # fmt: skip
     with recorder:
-        episode = simulator.run(plan, options.seed, scene=scene, observers=[recorder])
+        episode = simulator.run(plan, options.seed, scene=scene, observers=[recorder],
+                                target=options.object)  # fmt: skip
     return replace(episode, files=tuple(recorder.written))
 
 
@@ -309,7 +310,8 @@ def decide(
     options: RunOptions | None = None,
     on_stage: Callable[[str], None] | None = None,
 ) -> Decision:
-    """Perceive the object (catalogue ``object_name``, or the object of ``scene_path``), judge
+    """Perceive the object (catalogue ``object_name``; or, with ``scene_path``, the scene's object
+    of that name, default its first, among the others, which are judged too), judge
     it with the perceptual pathway (from ``checkpoint``, or trained now on the catalogue), and
     run ACCEPT or REJECT (``decisions`` or the catalogue's ``decisions:``) as ``options`` say
     (:class:`sim.options.RunOptions`: the robot, the seed placing the object, the hand, the
@@ -329,16 +331,24 @@ def decide(
     import kb
 
     catalogue = load_catalogue(objects)
-    if (object_name is None) == (scene_path is None):
+    if object_name is None and scene_path is None:
         raise UsageError("name one object: a catalogue object, or a scene file with an object")
-    if object_name is not None:
+    import sim
+
+    target = None
+    if scene_path is None:
+        assert object_name is not None
         obj = catalogue[object_name]
         scene = scene_of(obj)
     else:
-        assert scene_path is not None
         obj, scene = load_scene_file(scene_path)
-    if scene.object is None:
-        raise UsageError(f"{scene_path}: the scene has no object to decide about")
+        target = object_name
+    try:
+        if scene.named(target) is None:
+            raise UsageError(f"{scene_path}: the scene has no object to decide about")
+    except sim.SceneError as error:
+        raise sim.SceneError(str(error), str(scene_path)) from None
+    options = replace(options or sim.RunOptions(), object=target)
     accept, reject = decisions or catalogue.decisions
     base = kb.load(list(paths) or None)
     for word in (accept, reject):
@@ -347,9 +357,6 @@ def decide(
                 f"the lexicon has no decision word {word}; give a lexicon that defines "
                 f"{accept} and {reject}, or name its own decision words"
             )
-    import sim
-
-    options = options or sim.RunOptions()
     stage = on_stage or (lambda message: None)
     if checkpoint is None:
         stage(f"no --checkpoint: training the perceptual pathway on {catalogue.path}")
@@ -357,8 +364,8 @@ def decide(
     from groundwork.app.robot import run_word
     from sim.perception import put_back
 
-    true = _true_features(scene)
-    name = obj.name if obj is not None else None
+    true = _true_features(scene, target)
+    name = obj.name if obj is not None else target
     with sim.Simulator(options.robot, scene, hand=options.hand) as simulator:
         stage(f"{options.robot} perceives the object (PERCEIVE: looks, lifts and weighs it)")
         perception = perceive(scene, _recordings(options, "perceive"), simulator)
@@ -403,12 +410,13 @@ def _recordings(options: RunOptions, name: str) -> RunOptions:
     return replace(options, frames=frames, video=video)
 
 
-def _true_features(scene: Scene) -> Features:
+def _true_features(scene: Scene, target: str | None) -> Features:
     from sim.perception import Features
 
-    spec = scene.object
+    spec = scene.named(target)
     assert spec is not None
-    return Features(spec.mass, spec.size, tuple(spec.colour[:3]), spec.shape)  # type: ignore[arg-type]
+    shape = "cube" if spec.shape == "box" else spec.shape
+    return Features(spec.mass, spec.width, tuple(spec.colour[:3]), shape)  # type: ignore[arg-type]
 
 
 def _mean_sd(values: np.ndarray) -> dict[str, float]:

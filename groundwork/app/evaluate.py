@@ -129,8 +129,15 @@ class WordReport:
     word_rate: Rate
     steps: tuple[StepReport, ...]
     failures: dict[str, int]
+    cluttered: Rate | None = None
+    """The whole word's rate in the same scenes with ``clutter`` more objects (None: not run)."""
+    cluttered_failures: dict[str, int] = field(default_factory=dict)
 
     def as_json(self) -> dict[str, object]:
+        clutter = {} if self.cluttered is None else {
+            "cluttered": {"achieved": self.cluttered.as_json(),
+                          "failures": self.cluttered_failures},
+        }  # fmt: skip
         return {
             "word": self.name,
             "level": self.level,
@@ -138,6 +145,7 @@ class WordReport:
             "achieved": self.word_rate.as_json(),
             "steps": [step.as_json() for step in self.steps],
             "failures": self.failures,
+            **clutter,
         }
 
 
@@ -175,6 +183,8 @@ class Evaluation:
     workers: int
     wall_time: float
     simulated_time: float = field(default=0.0)
+    clutter: int = 0
+    """How many more objects each cluttered scene has (0: none were run)."""
     ray_start: float | None = None
     """s it took to start Ray and its workers before the first episode (None: ran here)."""
 
@@ -183,6 +193,7 @@ class Evaluation:
         return {
             "robot": self.robot,
             "seeds": self.seeds,
+            "clutter": self.clutter,
             "scenes": self.ranges.model_dump(mode="json"),
             "words": [word.as_json() for word in self.words],
             "levels": [level.as_json() for level in self.levels],
@@ -205,6 +216,7 @@ def evaluate(
     workers: int = 1,
     address: str | None = None,
     on_progress: Callable[[int, int], None] | None = None,
+    clutter: int = 0,
 ) -> Evaluation:
     """Run every word of ``words`` (default: all of ``base``) with seeds 0 to ``seeds`` - 1 on
     ``robot``, each seed in the scene it draws from ``ranges``, and report the success rates.
@@ -212,7 +224,9 @@ def evaluate(
     ``workers`` is the number of episodes run at once: 1 (the default) runs them in this
     process, without Ray; more run on as many Ray actors, each loading its robot (the report
     says how long starting them took, ``ray_start``); ``address`` names an existing Ray cluster
-    to run on. ``on_progress`` gets (episodes done, episodes in all) as they finish.
+    to run on. ``on_progress`` gets (episodes done, episodes in all) as they finish. With
+    ``clutter`` every word also runs in each seed's scene with that many more objects around
+    the object (:meth:`sim.scene_ranges.SceneRanges.draw`), its rate reported beside.
     """
     from sim.robots import ROBOTS
     from sim.run import check_plan
@@ -229,11 +243,23 @@ def evaluate(
     plans = {word: plan_word(base, word) for word in names}
     for plan in plans.values():
         check_plan(plan.motors)
+    if clutter < 0:
+        raise UsageError("--clutter counts the extra objects: 0 or more")
     scenes = [ranges.draw(seed) for seed in range(seeds)]
+    try:
+        crowded = [ranges.draw(seed, clutter) for seed in range(seeds)] if clutter else []
+    except ValueError as error:
+        raise UsageError(f"--clutter {clutter}: {error}") from None
     jobs = [
         Job(i * seeds + seed, word, seed, plans[word].motors, scenes[seed])
         for i, word in enumerate(names)
         for seed in range(seeds)
+    ]
+    single = len(jobs)
+    jobs += [
+        Job(single + i * seeds + seed, word, seed, plans[word].motors, crowded[seed])
+        for i, word in enumerate(names)
+        for seed in range(len(crowded))
     ]
     started = time.perf_counter()
     ray_start = None
@@ -245,16 +271,16 @@ def evaluate(
     by_index = sorted(results, key=lambda result: result.index)
     reports = tuple(
         _word_report(base, plans[word].primitives, plans[word].motors, word,
-                     by_index[i * seeds:(i + 1) * seeds])
+                     by_index[i * seeds:(i + 1) * seeds],
+                     by_index[single + i * seeds:single + (i + 1) * seeds] if clutter else None)
         for i, word in enumerate(names)
     )  # fmt: skip
     episodes = tuple(
         {
             "word": job.word,
             "seed": job.seed,
-            "object": job.scene.object.model_dump(mode="json", exclude={"region", "colour"})
-            if job.scene.object is not None
-            else None,
+            **({"clutter": clutter} if job.index >= single else {}),
+            "object": _described(job.scene),
             "achieved": list(result.achieved),
             "reasons": list(result.reasons),
         }
@@ -265,13 +291,22 @@ def evaluate(
         seeds=seeds,
         ranges=ranges,
         words=reports,
-        levels=_level_reports(reports, by_index, jobs),
+        levels=_level_reports(reports, by_index[:single], jobs[:single]),
         episodes=episodes,
         workers=used,
         wall_time=wall,
         ray_start=ray_start,
         simulated_time=sum(result.duration for result in results),
+        clutter=clutter,
     )
+
+
+def _described(scene: Scene) -> dict[str, object] | None:
+    """The object acted on in ``scene``, as an episode of the report gives it."""
+    spec = scene.named(None)
+    if spec is None:
+        return None
+    return spec.model_dump(mode="json", exclude={"region", "colour", "name"}, exclude_none=True)
 
 
 def _normalised(reason: str) -> str:
@@ -299,6 +334,7 @@ def _word_report(
     motors: tuple[str, ...],
     word: str,
     results: Sequence[Result],
+    cluttered: Sequence[Result] | None = None,
 ) -> WordReport:
     trials = len(results)
     steps = tuple(
@@ -306,8 +342,11 @@ def _word_report(
         for k, (primitive, motor) in enumerate(zip(primitives, motors, strict=True))
     )
     whole = Rate(sum(all(r.achieved) for r in results), trials)
+    crowded = None if cluttered is None else Rate(sum(all(r.achieved) for r in cluttered),
+                                                  len(cluttered))  # fmt: skip
     return WordReport(word, base.level_of(word), primitives, whole, steps,
-                      _failures(motors, results))  # fmt: skip
+                      _failures(motors, results), crowded,
+                      _failures(motors, cluttered or []))  # fmt: skip
 
 
 def _level_reports(
@@ -447,13 +486,25 @@ def markdown(evaluation: Evaluation) -> str:
         "",
         "Rates with their 95 % Wilson interval (in brackets); every seed its own randomised scene.",
         "",
-        "| word | level | plan | word achieved | each motor program |",
-        "| --- | --- | --- | --- | --- |",
+    ]
+    crowded = evaluation.clutter
+    if crowded:
+        lines[-1:-1] = [
+            f"Beside each word's rate, its rate in the same scenes with {crowded} more objects"
+            " around the object (--clutter), judged on them too.",
+            "",
+        ]
+    extra = f" with {crowded} more objects |" if crowded else ""
+    lines += [
+        f"| word | level | plan | word achieved |{extra} each motor program |",
+        "| --- " * (5 + bool(crowded)) + "|",
     ]
     for word in evaluation.words:
         steps = "; ".join(f"{step.motor} {step.rate.short()}" for step in word.steps)
+        beside = f" {word.cluttered} |" if word.cluttered is not None else ""
         lines.append(
-            f"| {word.name} | {word.level} | {' '.join(word.plan)} | {word.word_rate} | {steps} |"
+            f"| {word.name} | {word.level} | {' '.join(word.plan)} | {word.word_rate} |{beside}"
+            f" {steps} |"
         )
     lines += [
         "",
@@ -472,4 +523,12 @@ def markdown(evaluation: Evaluation) -> str:
         lines.append("None: every outcome was achieved in every episode.")
     for name, reason, count in failures:
         lines.append(f"- {name}: {reason} ({count}x)")
+    if crowded:
+        lines += ["", f"## Failures with {crowded} more objects", ""]
+        cluttered = [(word.name, reason, count) for word in evaluation.words
+                     for reason, count in word.cluttered_failures.items()]  # fmt: skip
+        if not cluttered:
+            lines.append("None: every outcome was achieved in every cluttered episode.")
+        for name, reason, count in cluttered:
+            lines.append(f"- {name}: {reason} ({count}x)")
     return "\n".join(lines) + "\n"

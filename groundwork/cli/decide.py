@@ -17,7 +17,13 @@ if TYPE_CHECKING:
 
 @click.command()
 @paths_argument
-@click.option("--object", "object_name", metavar="NAME", help="A catalogue object to show.")
+@click.option(
+    "--object",
+    "object_name",
+    metavar="NAME",
+    help="A catalogue object to show; with --scene, which of the scene's objects (default: its"
+    " first).",
+)
 @click.option(
     "--objects",
     type=click.Path(path_type=Path, dir_okay=False),
@@ -104,8 +110,8 @@ def decide(
     from groundwork.app.decide import decide as run_decision
     from sim.recording import parse_camera, parse_size
 
-    if (object_name is None) == (scene_path is None):
-        raise click.UsageError("give --object NAME or --scene FILE (one of them)")
+    if object_name is None and scene_path is None:
+        raise click.UsageError("give --object NAME or --scene FILE (or both: NAME in FILE)")
     if video is not None and video.suffix.lower() not in (".mp4", ".gif"):
         raise click.BadParameter("the video must be a .mp4 or .gif file", param_hint="--video")
     if (accept_word is None) != (reject_word is None):

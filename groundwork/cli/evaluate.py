@@ -43,6 +43,14 @@ from groundwork.cli.robot import robot_option
 )
 @click.option("--words", help="Comma-separated words to evaluate [default: every word].")
 @click.option(
+    "--clutter",
+    type=click.IntRange(min=0),
+    default=0,
+    show_default=True,
+    help="Also run every seed's scene with N more objects around the object (seeded), its"
+    " rates reported beside.",
+)
+@click.option(
     "--out",
     type=click.Path(file_okay=False, path_type=Path),
     help="Where to write report.json and report.md [default: runs/evaluate-<robot>].",
@@ -65,6 +73,7 @@ def evaluate(
     seeds: int,
     scenes_path: Path | None,
     words: str | None,
+    clutter: int,
     out: Path | None,
     force: bool,
     workers: int,
@@ -78,10 +87,13 @@ def evaluate(
     place, size, mass, friction within the ranges of --scenes), and writes, per word and per
     level, the rate of every motor program and of the whole word with its 95 % (Wilson)
     interval and the failure reasons counted, as report.json and report.md (--format json
-    prints the JSON). Episodes run here, one at a time, unless --workers N (N > 1) or
-    --address runs them in parallel on Ray (pip install -e '.[cluster]'; its start, some
-    seconds, is said); the report is the same for any --workers. Progress goes to standard
-    error: a bar on a terminal, a line every 10 s or so otherwise.
+    prints the JSON). With --clutter N every word also runs in each seed's scene with N more
+    objects around the object (cubes and cans, seeded), judged on them too; its rates stand
+    beside the single-object ones ("cluttered" in JSON). Episodes run here, one at a time,
+    unless --workers N (N > 1) or --address runs them in parallel on Ray (pip install -e
+    '.[cluster]'; its start, some seconds, is said); the report is the same for any
+    --workers. Progress goes to standard error: a bar on a terminal, a line every 10 s or so
+    otherwise.
     """
     from groundwork.app.evaluate import evaluate as run_evaluation
     from groundwork.app.evaluate import markdown
@@ -94,11 +106,11 @@ def evaluate(
     ranges = load_scene_ranges(scenes_path) if scenes_path else SceneRanges()
     out = out or Path("runs") / f"evaluate-{robot}"
     with files.run_directory(out, force=force, kind="evaluation") as staging:
-        total = seeds * len(chosen or base.names)
+        total = seeds * len(chosen or base.names) * (2 if clutter else 1)
         with _progress(total, quiet) as progress:
             report = run_evaluation(
                 base, chosen, robot=robot, seeds=seeds, ranges=ranges, workers=workers,
-                address=address, on_progress=progress,
+                address=address, on_progress=progress, clutter=clutter,
             )  # fmt: skip
         text = markdown(report)
         files.write_json(staging / "report.json", report.as_json())

@@ -73,6 +73,12 @@ size_option = click.option(
 @robot_option
 @format_option("text", "json")
 @scene_option
+@click.option(
+    "--object",
+    "object_name",
+    metavar="NAME",
+    help="Which of the scene's objects the word acts on (default: the first).",
+)
 @click.option("--gui", is_flag=True, help="Open PyBullet's window and run in real time.")
 @camera_option
 @size_option
@@ -118,6 +124,7 @@ def run(
     robot: str,
     output_format: str,
     scene_path: Path | None,
+    object_name: str | None,
     gui: bool,
     camera: str | None,
     size: str,
@@ -153,13 +160,18 @@ def run(
     pixels = parse_size(size)
     base = load_base(paths)
     scene = load_scene_file(scene_path)[1] if scene_path else sim.Scene()
+    try:
+        scene.named(object_name)
+    except sim.SceneError as error:
+        raise sim.SceneError(str(error), str(scene_path) if scene_path else None) from None
     text = output_format == "text"
     plan = plan_word(base, word, checkpoint, network_seed)
     if text:
         if plan.network:
             _print_network(word, plan.network)
-        where = sim.run.object_start(scene, seed)
-        at = f", object at ({where[0]:.3f}, {where[1]:.3f})" if where else ""
+        where = sim.run.object_start(scene, seed, object_name)
+        named = f" {object_name!r}" if object_name else ""
+        at = f", object{named} at ({where[0]:.3f}, {where[1]:.3f})" if where else ""
         click.echo(f"{word} on {robot} (seed {seed}{at}): {' '.join(plan.primitives)}")
         if hand == "magnet":
             click.echo("  magnet hand: a touched object is fixed to the palm by a constraint")
@@ -177,6 +189,7 @@ def run(
         robot=robot,
         seed=seed,
         scene=scene,
+        object=object_name,
         gui=gui,
         stop_on_failure=stop_on_failure,
         camera=chosen_camera,

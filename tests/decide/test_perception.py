@@ -100,8 +100,10 @@ def test_icub_weighs_with_either_hand():
 @pytest.mark.parametrize("speed", [0.015, 0.0])
 def test_a_ball_still_rolling_after_perceive_is_put_back_as_the_outcomes_judge_rest(speed):
     # Rolling at 1.5 cm/s is not at rest for RELEASE (below 1 cm/s): nor for putting it back.
-    ball = Scene(object=SceneObject(shape="sphere", size=0.035, mass=0.12))
-    world = World(ball, (0.26, -0.13))
+    ball = Scene(
+        object=SceneObject(shape="sphere", size=0.035, mass=0.12, position=(0.26, -0.13))
+    )
+    world = World(ball, ball.arrange(0))
     try:
         world.client.resetBaseVelocity(world.object, (speed, 0.0, 0.0), (0.0, speed / 0.0175, 0.0))
         note = put_back(world, (0.30, -0.10))

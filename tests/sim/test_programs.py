@@ -140,7 +140,7 @@ def test_the_hand_clears_the_object_as_the_robot_perceived_it_not_as_the_scene_s
     scene = Scene(object=SceneObject(size=0.05, position=(0.26, -0.13)))
     with Simulator(robot, scene) as simulator:
         body = simulator.body
-        body.restart(scene, (0.26, -0.13))
+        body.restart(scene, scene.arrange(0))
         position, orientation = body.kinematics.tool_pose(body.targets)
         position[2] = 0.62  # the hand low over the table, beside the cube
         (down,) = body.plan([Step("lower the hand", (position, orientation))])

@@ -51,7 +51,8 @@ def test_a_posture_that_brings_the_idle_arm_onto_the_table_is_refused():
 
     with Simulator("icub") as simulator:
         body = simulator.body
-        simulator.body.restart(Scene(), (0.26, -0.13))
+        scene = Scene(object=SceneObject(position=(0.26, -0.13)))
+        simulator.body.restart(scene, scene.arrange(0))
         # The idle arm reaching forward and down, into the table top.
         for name, value in {"l_shoulder_pitch": -0.3, "l_shoulder_roll": 0.1,
                             "l_elbow": 0.3}.items():  # fmt: skip
