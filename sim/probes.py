@@ -49,3 +49,34 @@ def held_span(actions: Sequence[ActionRecord]) -> tuple[float, float] | None:
             )
             return action.end, end
     return None
+
+
+class MoveNeighbour:
+    """At simulated time ``at``, puts the other object ``name`` at ``centre`` (x, y, z), at
+    rest, as a hand that knocked it would have; or (``centre`` None) from ``at`` on, at every
+    step, on top of the object acted on, as if it had come up with it: the program then
+    running must say so."""
+
+    def __init__(
+        self, name: str, at: float, centre: tuple[float, float, float] | None = None
+    ) -> None:
+        self.name = name
+        self.at = at
+        self.centre = centre
+        self.done = False
+
+    def observe(self, world: World, body: Embodiment) -> None:
+        if (self.done and self.centre is not None) or world.time < self.at:
+            return
+        neighbour = world.others[self.name]
+        centre = self.centre
+        if centre is None:
+            assert world.object is not None
+            client = world.client
+            top = client.getAABB(world.object)[1][2]
+            low, high = (np.array(corner) for corner in client.getAABB(neighbour))
+            x, y, _ = world.object_position()
+            centre = (x, y, top + (high[2] - low[2]) / 2 + 0.001)
+        world.client.resetBasePositionAndOrientation(neighbour, centre, (0, 0, 0, 1))
+        world.client.resetBaseVelocity(neighbour, (0, 0, 0), (0, 0, 0))
+        self.done = True

@@ -142,3 +142,27 @@ def test_the_report_is_the_same_for_one_worker_and_two_on_ray():
     shared = evaluate(kb.load(), words=words, seeds=4, workers=2)
     assert shared.workers == 2
     assert alone.results() == shared.results()
+
+
+@pytest.mark.slow
+def test_kb_evaluate_clutter_reports_each_word_s_rate_beside_the_single_object_rate(
+    runner, tmp_path
+):
+    out = tmp_path / "eval"
+    args = ["evaluate", "--words", "GRASP", "--seeds", "2", "--clutter", "2", "--format", "json"]
+    result = runner.invoke(cli, [*args, "--out", str(out)])
+    data = json.loads(result.stdout)
+    assert data["clutter"] == 2
+    (grasp,) = data["words"]
+    assert grasp["achieved"]["trials"] == 2 and grasp["cluttered"]["achieved"]["trials"] == 2
+    crowded = [episode for episode in data["episodes"] if episode.get("clutter") == 2]
+    assert [episode["seed"] for episode in crowded] == [0, 1]
+    alone = [episode for episode in data["episodes"] if "clutter" not in episode]
+    assert [episode["object"] for episode in alone] == [episode["object"] for episode in crowded]
+    assert "with 2 more objects |" in (out / "report.md").read_text()
+    assert "kb: 4/4 episodes" in result.stderr
+
+
+def test_a_clutter_with_no_room_on_the_table_is_refused():
+    with pytest.raises(UsageError, match="no room on the table for 80 more objects"):
+        evaluate(kb.load(), words=["SMILE"], seeds=1, clutter=80)

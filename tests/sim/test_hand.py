@@ -16,8 +16,8 @@ from sim.world import World
 @pytest.fixture
 def icub():
     """A world with the default scene and iCub in it; closed afterwards."""
-    scene = Scene()
-    world = World(scene, (0.26, -0.13))
+    scene = Scene(object=SceneObject(position=(0.26, -0.13)))
+    world = World(scene, scene.arrange(0))
     body = ICub(world)
     yield world, body
     body.close()
@@ -73,7 +73,7 @@ def test_a_cube_the_fingers_cannot_hold_is_not_grasped(cube):
 
 def test_an_object_rolling_off_the_table_is_not_on_it():
     scene = Scene(object=SceneObject(shape="sphere", position=(0.55, -0.13)))
-    world = World(scene, scene.object.position)
+    world = World(scene, scene.arrange(0))
     try:
         world.client.resetBaseVelocity(world.object, (0.6, 0.0, 0.0))
         for _ in range(240):
@@ -110,8 +110,10 @@ def test_an_object_still_rolling_is_judged_only_once_at_rest_or_timed_out(icub):
 def test_a_ball_rolling_on_the_table_beside_icub_comes_to_rest_within_the_timeout():
     # A ball let go on the table rolls off at a few cm/s; the table's rolling friction must
     # stop it (with a friction anchor of its own, the contact fed it and it rolled on).
-    scene = Scene(object=SceneObject(shape="sphere", size=0.035, mass=0.17))
-    world = World(scene, (0.26, -0.13))
+    scene = Scene(
+        object=SceneObject(shape="sphere", size=0.035, mass=0.17, position=(0.26, -0.13))
+    )
+    world = World(scene, scene.arrange(0))
     body = ICub(world)
     try:
         speed, radius = 0.05, 0.0175

@@ -1,6 +1,5 @@
 """The action queue in the manner of iCub's actionPrimitives: push, wait, clear, run."""
 
-import numpy as np
 import pytest
 
 from sim.errors import UnknownMotorProgramError
@@ -13,8 +12,7 @@ from sim.world import World
 @pytest.fixture
 def queue():
     scene = Scene()
-    assert scene.object is not None
-    world = World(scene, scene.object.place(np.random.default_rng(0)))
+    world = World(scene, scene.arrange(0))
     body = ICub(world)
     yield ActionQueue(world, body)
     body.close()
