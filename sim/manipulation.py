@@ -16,6 +16,7 @@ from sim.embodiment import Embodiment, Step, Unreachable
 from sim.motion import Hold, JointMove, Motion, MotionResult
 from sim.outcome import Outcome, Program, fallen, perform, settle, table_check
 from sim.preshape import known_object
+from sim.world import ON_TABLE_GAP
 
 DISPLACEMENT = 0.05
 """m: PUSH must leave the object at least this much further from the robot, PULL nearer."""
@@ -400,7 +401,8 @@ def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
 
 
 def release(body: Embodiment) -> Program:
-    """Let go of the object: it must be free of the hand and at rest on the table."""
+    """Let go of the object: it must be free of the hand and at rest on the table (or on the
+    object it was stacked on)."""
     world = body.world
     if world.object is None:
         return _no_object("release")
@@ -439,4 +441,6 @@ def release(body: Embodiment) -> Program:
     if unsettled:
         return Outcome(False, f"release: {unsettled}", measured)
     note = "" if held else " (nothing was held)"
-    return Outcome(True, f"the object is free and at rest on the table{note}", measured)
+    bottom = world.client.getAABB(world.object)[0][2]
+    on = "the table" if bottom - world.scene.table.height <= ON_TABLE_GAP else world.support_name
+    return Outcome(True, f"the object is free and at rest on {on}{note}", measured)

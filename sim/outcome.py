@@ -97,7 +97,8 @@ def settle(world: World) -> Generator[Motion, MotionResult, str | None]:
 
 def table_check(world: World) -> str | None:
     """Why the object is not lying on the table top (above its surface, within its extent, not
-    on the floor), with what was measured; None when it is."""
+    on the floor), with what was measured; None when it is, or when it lies on the surface it
+    started on (the box it was stacked on)."""
     assert world.object is not None
     table = world.scene.table
     x, y, _ = world.object_position()
@@ -115,7 +116,7 @@ def table_check(world: World) -> str | None:
             f"the object's lowest point is {-gap * 100:.1f} cm below the table top"
             f" (on the floor or under the table)"
         )
-    if gap > ON_TABLE_GAP:
+    if gap > ON_TABLE_GAP and not -PRESSED_IN <= bottom - world.support <= ON_TABLE_GAP:
         return (
             f"the object's lowest point is {gap * 100:.1f} cm above the table top"
             f" (lying on it is within {ON_TABLE_GAP * 100:.1f} cm)"

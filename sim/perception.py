@@ -329,7 +329,7 @@ def put_back(world: World, start: tuple[float, float]) -> str | None:
     spec = world.target
     assert spec is not None
     client: Any = world.client
-    height = world.scene.table.height + spec.extents[2] / 2
+    height = world.support + spec.extents[2] / 2
     client.resetBasePositionAndOrientation(world.object, (*start, height), (0, 0, 0, 1))
     client.resetBaseVelocity(world.object, (0, 0, 0), (0, 0, 0))
     return (

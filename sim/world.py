@@ -59,10 +59,13 @@ class World:
         self.others = {name: body for name, body in self.bodies.items() if body != self.object}
         self.support = scene.table.height
         """The height of the surface the target rested on at the start (m)."""
+        self.support_name = "the table"
+        """What the target rested on at the start: the table, the floor, or 'NAME'."""
         if self.target is not None and self.target.on is not None and starts is not None:
             below = scene.named(self.target.on) if self.target.on != FLOOR else None
             on = starts[self.target.on][2] + below.extents[2] / 2 if below is not None else 0.0
             self.support = on
+            self.support_name = f"{self.target.on!r}" if below is not None else "the floor"
 
     def remember(self) -> None:
         """Keep the state now, without objects, as the start of every :meth:`restart`."""

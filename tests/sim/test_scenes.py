@@ -166,6 +166,17 @@ def test_keep_of_a_cube_on_a_box_holds_the_cube_and_the_box_stays(scene_file):
 
 
 @pytest.mark.slow
+def test_a_cube_taken_from_a_box_is_released_back_onto_it(scene_file):
+    scene = load_scene(scene_file(CUBE_ON_BOX))
+    episode, now = _run(scene, "cube", ["grasp", "release"])
+    grasp, release = episode.actions
+    assert grasp.achieved and release.achieved, release.reason
+    assert release.reason == "the object is free and at rest on 'box'"
+    start = scene.arrange(0)
+    assert abs(now["cube"][2] - start["cube"][2]) < 0.005
+
+
+@pytest.mark.slow
 def test_kb_decide_perceives_the_named_object_among_others(runner, scene_file):
     path = scene_file(TWO_CUBES)
     result = runner.invoke(cli, ["decide", "--scene", str(path), "--object", "red",
