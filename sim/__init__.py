@@ -2,8 +2,9 @@
 
 A plan is an ordered list of motor program names (:data:`MOTOR_PROGRAM_NAMES`); ``simulate``
 runs it on the seated iCub (or the Franka Panda, or any robot of :data:`ROBOTS`) at a table
-with one object, and returns an :class:`Episode`: one record per action, each with its
-physical outcome checked. A :class:`Simulator` keeps the robot loaded for many episodes.
+with one object or several (acting on one of them), and returns an :class:`Episode`: one
+record per action, each with its physical outcome checked. A :class:`Simulator` keeps the
+robot loaded for many episodes.
 
 >>> import sim
 >>> sim.MOTOR_PROGRAM_NAMES[:4]

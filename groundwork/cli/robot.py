@@ -142,8 +142,9 @@ def run(
     """Run WORD's primitives on the simulated robot and check every physical outcome.
 
     WORD is expanded to its primitive words (kb expand WORD); each names a motor program,
-    which runs on the robot seated at a table with one object on it. Prints one line per
-    action, as it ends, with its outcome; exit 1 when any outcome was not achieved.
+    which runs on the robot seated at a table with an object on it (with several, the one
+    --object names; the others are judged too: a word that moves them fails). Prints one line
+    per action, as it ends, with its outcome; exit 1 when any outcome was not achieved.
 
     With --checkpoint, the robot runs what the trained network generates for WORD and the
     command says where it differs from the expansion; the word is achieved only when that plan
