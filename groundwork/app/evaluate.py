@@ -489,11 +489,11 @@ def markdown(evaluation: Evaluation) -> str:
     ]
     crowded = evaluation.clutter
     if crowded:
-        lines[-1:-1] = [
+        lines.insert(
+            -1,
             f"Beside each word's rate, its rate in the same scenes with {crowded} more objects"
             " around the object (--clutter), judged on them too.",
-            "",
-        ]
+        )
     extra = f" with {crowded} more objects |" if crowded else ""
     lines += [
         f"| word | level | plan | word achieved |{extra} each motor program |",

@@ -2,6 +2,7 @@
 and every outcome is judged on the others too."""
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -95,6 +96,14 @@ def test_cluttered_scenes_add_objects_around_the_same_object_apart_and_seeded():
             apart = ((one.position[0] - other.position[0]) ** 2
                      + (one.position[1] - other.position[1]) ** 2) ** 0.5  # fmt: skip
             assert apart >= (one.width + other.width) / 2 + CLUTTER_GAP
+
+
+def test_the_example_scenes_of_docs_robot_md_load():
+    shipped = Path(__file__).resolve().parents[2] / "docs" / "scenes"
+    assert load_scene(shipped / "two-cubes.yaml").names == ("red", "blue")
+    stacked = load_scene(shipped / "cube-on-box.yaml")
+    assert stacked.names == ("box", "cube", "can")
+    assert stacked.arrange(0)["cube"][2] == pytest.approx(stacked.table.height + 0.04 + 0.025)
 
 
 # On the robot.
