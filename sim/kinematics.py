@@ -133,7 +133,7 @@ class Kinematics:
         ``object``, each other one ``neighbour 'NAME'``."""
         for name in [name for name in self.obstacles if name != "table"]:
             self.client.removeBody(self.obstacles.pop(name))
-        self._copies: dict[str, int] = {}
+        self._copies = {}
         for name, body in world.bodies.items():
             spec = world.scene.named(name)
             assert spec is not None

@@ -55,7 +55,7 @@ class World:
             for spec in (scene.placed if starts is not None else ())
         }
         self.target_name = None if self.target is None else str(self.target.name)
-        self.object: int | None = self.bodies.get(str(self.target_name))
+        self.object = None if self.target_name is None else self.bodies[self.target_name]
         self.others = {name: body for name, body in self.bodies.items() if body != self.object}
         self.support = scene.table.height
         """The height of the surface the target rested on at the start (m)."""
