@@ -73,6 +73,12 @@ size_option = click.option(
 @robot_option
 @format_option("text", "json")
 @scene_option
+@click.option(
+    "--object",
+    "object_name",
+    metavar="NAME",
+    help="Which of the scene's objects the word acts on (default: the first).",
+)
 @click.option("--gui", is_flag=True, help="Open PyBullet's window and run in real time.")
 @camera_option
 @size_option
@@ -118,6 +124,7 @@ def run(
     robot: str,
     output_format: str,
     scene_path: Path | None,
+    object_name: str | None,
     gui: bool,
     camera: str | None,
     size: str,
@@ -135,8 +142,9 @@ def run(
     """Run WORD's primitives on the simulated robot and check every physical outcome.
 
     WORD is expanded to its primitive words (kb expand WORD); each names a motor program,
-    which runs on the robot seated at a table with one object on it. Prints one line per
-    action, as it ends, with its outcome; exit 1 when any outcome was not achieved.
+    which runs on the robot seated at a table with an object on it (with several, the one
+    --object names; the others are judged too: a word that moves them fails). Prints one line
+    per action, as it ends, with its outcome; exit 1 when any outcome was not achieved.
 
     With --checkpoint, the robot runs what the trained network generates for WORD and the
     command says where it differs from the expansion; the word is achieved only when that plan
@@ -153,13 +161,18 @@ def run(
     pixels = parse_size(size)
     base = load_base(paths)
     scene = load_scene_file(scene_path)[1] if scene_path else sim.Scene()
+    try:
+        scene.named(object_name)
+    except sim.SceneError as error:
+        raise sim.SceneError(str(error), str(scene_path) if scene_path else None) from None
     text = output_format == "text"
     plan = plan_word(base, word, checkpoint, network_seed)
     if text:
         if plan.network:
             _print_network(word, plan.network)
-        where = sim.run.object_start(scene, seed)
-        at = f", object at ({where[0]:.3f}, {where[1]:.3f})" if where else ""
+        where = sim.run.object_start(scene, seed, object_name)
+        named = f" {object_name!r}" if object_name else ""
+        at = f", object{named} at ({where[0]:.3f}, {where[1]:.3f})" if where else ""
         click.echo(f"{word} on {robot} (seed {seed}{at}): {' '.join(plan.primitives)}")
         if hand == "magnet":
             click.echo("  magnet hand: a touched object is fixed to the palm by a constraint")
@@ -177,6 +190,7 @@ def run(
         robot=robot,
         seed=seed,
         scene=scene,
+        object=object_name,
         gui=gui,
         stop_on_failure=stop_on_failure,
         camera=chosen_camera,
