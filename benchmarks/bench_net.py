@@ -145,7 +145,10 @@ def naive_curriculum(base: kb.KnowledgeBase, config: net.TrainingConfig, seed: i
                 described = [
                     [base.index(used) for used in base[w].description] for w in level.words
                 ]
-                combined = [COMBINE[config.combine](model(localist(*d)).numpy()) for d in described]
+                combine = COMBINE[config.combine]
+                combined = [
+                    combine(model(localist(*d)).numpy(), config.threshold) for d in described
+                ]
             targets = torch.from_numpy(np.stack(combined))
         sgd = torch.optim.SGD(model.parameters(), lr=config.learning_rate, momentum=config.momentum)
         order = np.concatenate(

@@ -1,8 +1,10 @@
-"""The 2011 network's training engine: one network per seed, all trained together by the
-compiled update rule (``net.kernel``)."""
+"""The compiled networks' engine: one network per seed, all trained together by a compiled
+update rule (``net.kernel`` for the 2011 network, ``net.recurrent_kernel`` for the recurrent
+one), in the kernels' layout of blocks of SIMD lanes with lazy momentum on the input rows."""
 
 from __future__ import annotations
 
+from abc import abstractmethod
 from collections.abc import Sequence
 
 import numpy as np
@@ -12,61 +14,54 @@ from net.architecture import ACTIVE_THRESHOLD, END, Batch, Patterns, Probes
 from net.config import TrainingConfig
 
 
-class Networks(Batch):
-    """The paper's network once per seed: localist input, a sigmoid hidden layer, sigmoid outputs.
+class Compiled(Batch):
+    """A batch trained by a compiled kernel: its weights in blocks of ``lanes`` networks (the
+    input rows first, with their stamps: ``net.kernel``'s lazy momentum), each weight beside its
+    velocity, and the momentum's tables; what differs between architectures is the kernel
+    called (``_train``) and the weights' shapes and names.
 
-    >>> nets = Networks([0, 1], n_inputs=3, n_outputs=2, config=TrainingConfig(hidden=4))
-    >>> nets.activations(np.array([0, 2])).shape  # (seeds, words, outputs)
-    (2, 2, 2)
-    >>> sorted(nets.weights())
-    ['hidden.bias', 'hidden.weight', 'output.bias', 'output.weight']
+    ``shapes`` are the weights' shapes in torch's layout, by their names in the torch module,
+    in the kernel's order: the input rows (hidden, inputs) first, then their bias. Each seed
+    draws them uniformly in ``init_range``, in that order; a matrix is stored transposed.
     """
 
     def __init__(
-        self, seeds: Sequence[int], n_inputs: int, n_outputs: int, config: TrainingConfig
+        self,
+        seeds: Sequence[int],
+        config: TrainingConfig,
+        shapes: dict[str, tuple[int, ...]],
+        lanes: int,
     ) -> None:
         super().__init__(seeds, config)
-        n, h, r = len(self.seeds), config.hidden, config.init_range
-        hidden_weight = np.empty((n, n_inputs, h))
-        hidden_bias = np.empty((n, h))
-        output_weight = np.empty((n, h, n_outputs))
-        output_bias = np.empty((n, n_outputs))
+        n, r = len(self.seeds), config.init_range
+        weights = {name: np.empty((n, *shape[::-1])) for name, shape in shapes.items()}
         for k, rng in enumerate(self.inits):
-            # Drawn in torch's layout (out_features, in_features), stored transposed.
-            hidden_weight[k] = rng.uniform(-r, r, (h, n_inputs)).T
-            hidden_bias[k] = rng.uniform(-r, r, h)
-            output_weight[k] = rng.uniform(-r, r, (n_outputs, h)).T
-            output_bias[k] = rng.uniform(-r, r, n_outputs)
+            for name, shape in shapes.items():  # drawn in torch's layout, stored transposed
+                weights[name][k] = rng.uniform(-r, r, shape).T
         if not config.bias:  # drawn all the same, so the weights do not depend on the option
-            hidden_bias[:] = 0.0
-            output_bias[:] = 0.0
-        self._lanes = kernel.lanes(n)
-        """Networks a block (``kernel.WIDTHS``)."""
-        weights = [
-            blocked(w, self._lanes)
-            for w in (hidden_weight, hidden_bias, output_weight, output_bias)
-        ]
-        self.state: kernel.State = (
-            weights[0],
-            np.zeros_like(weights[0]),
-            np.zeros(weights[0].shape[:2] + weights[0].shape[3:], dtype=np.int64),
-            weights[1],
-            np.zeros_like(weights[1]),
-            weights[2],
-            np.zeros_like(weights[2]),
-            weights[3],
-            np.zeros_like(weights[3]),
-        )
+            for name in shapes:
+                if name.endswith(".bias"):
+                    weights[name][:] = 0.0
+        self._lanes = lanes
+        """Networks a block."""
+        self._names = tuple(shapes)
+        rows, *rest = (blocked(w, lanes) for w in weights.values())
+        stamp = np.zeros(rows.shape[:2] + rows.shape[3:], dtype=np.int64)
+        state: list[np.ndarray] = [rows, np.zeros_like(rows), stamp]
+        for array in rest:
+            state += [array, np.zeros_like(array)]
+        self.state: tuple[np.ndarray, ...] = tuple(state)
+        """The kernel's arrays: input rows, velocity, stamp, then each weight and velocity."""
         self.clock = 0
         """Steps taken since the momentum last started from rest."""
         self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
-        self._blocked = BlockedArrays(self._lanes)
-        """Targets in the kernel's layout."""
+        self._blocked = BlockedArrays(lanes)
+        """Targets (and lengths) in the kernel's layout."""
 
     def restart(self) -> None:
         """Let the momentum start from rest, as at the beginning of a level."""
         kernel.catch_up(self.state, self.clock, self.config.learning_rate, *self._tables)
-        for velocity in self.state[1], self.state[4], self.state[6], self.state[8]:
+        for velocity in (self.state[1], *self.state[4::2]):
             velocity[:] = 0.0
         self.state[2][:] = 0
         self.clock = 0
@@ -84,26 +79,86 @@ class Networks(Batch):
             self._tables, self.config.momentum, self.clock + steps
         )
         if probes is None or curves is None:
-            probed = _NO_PROBES
-            curves = np.empty((len(self), 0, 1))
-        else:
-            probed = self._kernel_probes(probes)
+            probes, curves = None, np.empty((len(self), 0, 1))
+        self._train(patterns, np.ascontiguousarray(order, dtype=np.int64), probes, curves)
+        self.clock += steps
+
+    @abstractmethod
+    def _train(
+        self, patterns: Patterns, order: np.ndarray, probes: Probes | None, curves: np.ndarray
+    ) -> None:
+        """Call the kernel's ``train`` from ``self.clock`` (``probes`` None: no probing)."""
+
+    def hidden_codes(self) -> np.ndarray:
+        weights = self.weights()
+        rows, bias = (weights[name] for name in self._names[:2])
+        inputs = rows.transpose(0, 2, 1) + bias[:, None]
+        return 1.0 / (1.0 + np.exp(-self.config.slope * inputs))
+
+    def weights(self) -> dict[str, np.ndarray]:
+        """The current weights in torch's layout (the architecture's state dict), one per seed."""
+        # The closed form the kernel applies, rounded the same way (``_current_rows``).
+        step = self.config.learning_rate * self._reach[self.clock - self.state[2]]
+        rows = self.state[0] - step[:, :, None] * self.state[1]
+        return self._torch_layout(rows, *self.state[3::2])
+
+    def velocities(self) -> dict[str, np.ndarray]:
+        """The current momentum buffers, laid out as ``weights``."""
+        rows = self._decay[self.clock - self.state[2]][:, :, None] * self.state[1]
+        return self._torch_layout(rows, *self.state[4::2])
+
+    def _torch_layout(self, *arrays: np.ndarray) -> dict[str, np.ndarray]:
+        out = {}
+        for name, array in zip(self._names, arrays, strict=True):
+            networks = unblocked(array, len(self))
+            out[name] = networks.transpose(0, 2, 1).copy() if networks.ndim == 3 else networks
+        return out
+
+    @property
+    def _tables(self) -> tuple[np.ndarray, np.ndarray]:
+        return self._decay, self._reach
+
+
+class Networks(Compiled):
+    """The paper's network once per seed: localist input, a sigmoid hidden layer, sigmoid outputs.
+
+    >>> nets = Networks([0, 1], n_inputs=3, n_outputs=2, config=TrainingConfig(hidden=4))
+    >>> nets.activations(np.array([0, 2])).shape  # (seeds, words, outputs)
+    (2, 2, 2)
+    >>> sorted(nets.weights())
+    ['hidden.bias', 'hidden.weight', 'output.bias', 'output.weight']
+    """
+
+    def __init__(
+        self, seeds: Sequence[int], n_inputs: int, n_outputs: int, config: TrainingConfig
+    ) -> None:
+        h = config.hidden
+        shapes = {
+            "hidden.weight": (h, n_inputs),
+            "hidden.bias": (h,),
+            "output.weight": (n_outputs, h),
+            "output.bias": (n_outputs,),
+        }
+        super().__init__(seeds, config, shapes, kernel.lanes(len(seeds)))
+
+    def _train(
+        self, patterns: Patterns, order: np.ndarray, probes: Probes | None, curves: np.ndarray
+    ) -> None:
         cfg = self.config
         kernel.train(
             self.state,
             np.ascontiguousarray(patterns.inputs, dtype=np.int64),
             self._blocked(patterns.targets),
-            np.ascontiguousarray(order, dtype=np.int64),
+            order,
             self.clock,
             cfg.learning_rate,
             cfg.momentum,
             cfg.slope,
             cfg.bias,
             *self._tables,
-            probed,
+            _NO_PROBES if probes is None else self._kernel_probes(probes),
             curves,
         )
-        self.clock += steps
 
     def probe(self, probes: Probes) -> np.ndarray:
         words, targets, groups, counts, _ = self._kernel_probes(probes)
@@ -141,34 +196,6 @@ class Networks(Batch):
         """The outputs above the readout threshold, in output order (what the robot runs)."""
         return active_in_order(self.activations(units), self.config.threshold)
 
-    def weights(self) -> dict[str, np.ndarray]:
-        """The current weights in torch's layout (``GroundedNet``'s state dict), one per seed."""
-        # The closed form the kernel applies, rounded the same way (``_current_rows``).
-        step = self.config.learning_rate * self._reach[self.clock - self.state[2]]
-        hidden = self.state[0] - step[:, :, None] * self.state[1]
-        return self._torch_layout(hidden, self.state[3], self.state[5], self.state[7])
-
-    def hidden_codes(self) -> np.ndarray:
-        """Every network's hidden activations for every input word, shape (networks, words,
-        hidden)."""
-        weights = self.weights()
-        inputs = weights["hidden.weight"].transpose(0, 2, 1) + weights["hidden.bias"][:, None]
-        return 1.0 / (1.0 + np.exp(-self.config.slope * inputs))
-
-    def velocities(self) -> dict[str, np.ndarray]:
-        """The current momentum buffers, laid out as ``weights``."""
-        hidden = self._decay[self.clock - self.state[2]][:, :, None] * self.state[1]
-        return self._torch_layout(hidden, self.state[4], self.state[6], self.state[8])
-
-    def _torch_layout(self, *arrays: np.ndarray) -> dict[str, np.ndarray]:
-        hidden, hidden_bias, output, output_bias = (unblocked(a, len(self)) for a in arrays)
-        return {
-            "hidden.weight": hidden.transpose(0, 2, 1).copy(),
-            "hidden.bias": hidden_bias,
-            "output.weight": output.transpose(0, 2, 1).copy(),
-            "output.bias": output_bias,
-        }
-
     def _kernel_probes(self, probes: Probes) -> kernel.Probes:
         counts = np.bincount(probes.groups, minlength=probes.n_groups).astype(np.float64)
         return (
@@ -178,10 +205,6 @@ class Networks(Batch):
             counts,
             probes.every,
         )
-
-    @property
-    def _tables(self) -> tuple[np.ndarray, np.ndarray]:
-        return self._decay, self._reach
 
 
 _NO_PROBES: kernel.Probes = (

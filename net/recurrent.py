@@ -25,7 +25,7 @@ from kb.knowledge import KnowledgeBase, Level
 from net import kernel, recurrent_kernel
 from net.architecture import END, Architecture, Batch, LevelTargets, Patterns, Probes
 from net.config import TrainingConfig
-from net.engine import BlockedArrays, blocked, unblocked
+from net.engine import Compiled, unblocked
 from net.errors import ConfigError
 from net.fidelity import sequence_lengths
 
@@ -51,7 +51,7 @@ class Recurrent(Architecture):
 
     def kernels(self, n_networks: int) -> tuple[Dispatcher, ...]:
         rk = recurrent_kernel
-        return (rk.compiled_train(n_networks), rk.probe, rk.outputs, rk.catch_up)
+        return (rk.compiled_train(n_networks), rk.probe, rk.outputs, kernel.catch_up)
 
     def check(self, base: KnowledgeBase, config: TrainingConfig) -> None:
         """A word whose expansion is longer than ``config.max_length`` cannot be produced, and
@@ -110,7 +110,7 @@ class Recurrent(Architecture):
         return RecurrentNet(words, primitives, config, seed=seed, lexicon_hash=lexicon_hash)
 
 
-class Sequences(Batch):
+class Sequences(Compiled):
     """The recurrent network once per seed.
 
     >>> nets = Sequences([0, 1], n_inputs=3, n_primitives=2, steps=4, config=TrainingConfig())
@@ -128,80 +128,30 @@ class Sequences(Batch):
         steps: int,
         config: TrainingConfig,
     ) -> None:
-        super().__init__(seeds, config)
-        n, h, o, r = len(self.seeds), config.hidden, n_primitives + 1, config.init_range
+        h, o = config.hidden, n_primitives + 1
         self.n_outputs = o
         self.steps = steps
         """The longest sequence a network produces here, END included."""
-        shapes = {"input": (n, n_inputs, h), "bias": (n, h), "state": (n, o, h)}
-        shapes |= {"output": (n, h, o), "output_bias": (n, o)}
-        arrays = {name: np.empty(shape) for name, shape in shapes.items()}
-        for k, rng in enumerate(self.inits):
-            # Drawn in torch's layout (out_features, in_features), stored transposed.
-            arrays["input"][k] = rng.uniform(-r, r, (h, n_inputs)).T
-            arrays["bias"][k] = rng.uniform(-r, r, h)
-            arrays["state"][k] = rng.uniform(-r, r, (h, o)).T
-            arrays["output"][k] = rng.uniform(-r, r, (o, h)).T
-            arrays["output_bias"][k] = rng.uniform(-r, r, o)
-        if not config.bias:  # drawn all the same, so the weights do not depend on the option
-            arrays["bias"][:] = 0.0
-            arrays["output_bias"][:] = 0.0
-        self._lanes = recurrent_kernel.lanes(n)
-        """Networks a block (``recurrent_kernel.WIDTHS``)."""
-        weights = {name: blocked(w, self._lanes) for name, w in arrays.items()}
-        zeros = np.zeros_like
-        self.state: recurrent_kernel.State = (
-            weights["input"],
-            zeros(weights["input"]),
-            np.zeros(weights["input"].shape[:2] + weights["input"].shape[3:], dtype=np.int64),
-            weights["bias"],
-            zeros(weights["bias"]),
-            weights["state"],
-            zeros(weights["state"]),
-            weights["output"],
-            zeros(weights["output"]),
-            weights["output_bias"],
-            zeros(weights["output_bias"]),
-        )
-        self.clock = 0
-        self._decay, self._reach = kernel.momentum_tables(config.momentum, config.iterations)
-        self._blocked = BlockedArrays(self._lanes)
-        """Targets and lengths in the kernel's layout."""
+        shapes = {
+            "input.weight": (h, n_inputs),
+            "input.bias": (h,),
+            "state.weight": (h, o),
+            "output.weight": (o, h),
+            "output.bias": (o,),
+        }
+        super().__init__(seeds, config, shapes, recurrent_kernel.lanes(len(seeds)))
 
-    def restart(self) -> None:
-        recurrent_kernel.catch_up(
-            self.state[:3], self.clock, self.config.learning_rate, *self._tables
-        )
-        for velocity in (self.state[k] for k in (1, 4, 6, 8, 10)):
-            velocity[:] = 0.0
-        self.state[2][:] = 0
-        self.clock = 0
-        self._blocked.clear()
-
-    def train(
-        self,
-        patterns: Patterns,
-        order: np.ndarray,
-        probes: Probes | None = None,
-        curves: np.ndarray | None = None,
+    def _train(
+        self, patterns: Patterns, order: np.ndarray, probes: Probes | None, curves: np.ndarray
     ) -> None:
-        steps = order.shape[1]
-        self._decay, self._reach = kernel.grown(
-            self._tables, self.config.momentum, self.clock + steps
-        )
         assert patterns.lengths is not None
-        if probes is None or curves is None:
-            probed = self._kernel_probes(None)
-            curves = np.empty((len(self), 0, 1))
-        else:
-            probed = self._kernel_probes(probes)
         cfg = self.config
         recurrent_kernel.train(
             self.state,
             np.ascontiguousarray(patterns.inputs, dtype=np.int64),
             self._blocked(patterns.targets),
             self._blocked(patterns.lengths, np.int64),
-            np.ascontiguousarray(order, dtype=np.int64),
+            order,
             self.clock,
             cfg.learning_rate,
             cfg.momentum,
@@ -209,10 +159,9 @@ class Sequences(Batch):
             cfg.memory,
             cfg.bias,
             *self._tables,
-            probed,
+            self._kernel_probes(probes),
             curves,
         )
-        self.clock += steps
 
     def probe(self, probes: Probes) -> np.ndarray:
         out = np.empty((len(self.state[0]), probes.n_groups, self._lanes))
@@ -251,33 +200,6 @@ class Sequences(Batch):
         outputs = self.outputs(units)
         return read(outputs, np.full(outputs.shape[:2], self.steps))
 
-    def hidden_codes(self) -> np.ndarray:
-        weights = self.weights()
-        inputs = weights["input.weight"].transpose(0, 2, 1) + weights["input.bias"][:, None]
-        return 1.0 / (1.0 + np.exp(-self.config.slope * inputs))
-
-    def weights(self) -> dict[str, np.ndarray]:
-        """The current weights in torch's layout (``RecurrentNet``'s state dict), one per seed."""
-        # The closed form the kernel applies, rounded the same way (``_current_rows``).
-        step = self.config.learning_rate * self._reach[self.clock - self.state[2]]
-        inputs = self.state[0] - step[:, :, None] * self.state[1]
-        return self._torch_layout(inputs, *(self.state[k] for k in (3, 5, 7, 9)))
-
-    def velocities(self) -> dict[str, np.ndarray]:
-        """The current momentum buffers, laid out as ``weights``."""
-        inputs = self._decay[self.clock - self.state[2]][:, :, None] * self.state[1]
-        return self._torch_layout(inputs, *(self.state[k] for k in (4, 6, 8, 10)))
-
-    def _torch_layout(self, *arrays: np.ndarray) -> dict[str, np.ndarray]:
-        inputs, bias, state, output, output_bias = (unblocked(a, len(self)) for a in arrays)
-        return {
-            "input.weight": inputs.transpose(0, 2, 1).copy(),
-            "input.bias": bias,
-            "state.weight": state.transpose(0, 2, 1).copy(),
-            "output.weight": output.transpose(0, 2, 1).copy(),
-            "output.bias": output_bias,
-        }
-
     def _kernel_probes(self, probes: Probes | None) -> recurrent_kernel.Probes:
         if probes is None:
             empty = np.zeros(0, dtype=np.int64)
@@ -300,10 +222,6 @@ class Sequences(Batch):
             probes.n_groups,
             probes.every,
         )
-
-    @property
-    def _tables(self) -> tuple[np.ndarray, np.ndarray]:
-        return self._decay, self._reach
 
 
 def read(outputs: np.ndarray, lengths: np.ndarray) -> np.ndarray:

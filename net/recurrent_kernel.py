@@ -408,19 +408,3 @@ def outputs(
                 row, hb[block], sw[block], ow[block], ob[block], slope, memory, steps, own,
                 units, hidden, own, width,
             )  # fmt: skip
-
-
-@njit(**JIT)
-def catch_up(state: State, clock: int, lr: float, decay: Array, reach: Array) -> None:
-    """Bring every row of every network's input weights up to step ``clock``."""
-    iw, iv, stamp = state[0], state[1], state[2]
-    for block in range(iw.shape[0]):
-        for word in range(iw.shape[1]):
-            for lane in range(iw.shape[3]):
-                lag = clock - stamp[block, word, lane]
-                if lag > 0:
-                    step, fade = lr * reach[lag], decay[lag]
-                    for a in range(iw.shape[2]):
-                        iw[block, word, a, lane] -= step * iv[block, word, a, lane]
-                        iv[block, word, a, lane] *= fade
-                    stamp[block, word, lane] = clock
