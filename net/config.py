@@ -152,6 +152,12 @@ class TrainingConfig(BaseModel, metaclass=_RaisingConfigError):
         description="dictionary model with rehearse: earlier patterns kept for rehearsal (a "
         "seeded reservoir sample); each minibatch adds as many of them as it has new words",
     )
+    forgetting_every: int = Field(
+        0,
+        ge=0,
+        description="dictionary model: levels between two measurements of every earlier "
+        "level's fidelity (the forgetting curve; 0: about 20 over the run)",
+    )
     record_every: int = Field(
         100, ge=1, description="iterations between two points of the RMSE curves"
     )

@@ -1,14 +1,24 @@
 """Training level by level: basic grounding, then grounding transfer to each higher level, for
-any architecture (``net.architecture``)."""
+any architecture (``net.architecture``).
+
+The one loop over the curriculum is ``through_levels``: every architecture runs through it,
+each supplying a ``Curriculum`` (what differs: how a level's targets are made, how the
+networks train on them, what is judged after). The 2011 and the recurrent networks' is
+``Levels`` (their compiled batches, ``net.engine``); the dictionary network's is
+``net.scale.Run`` (torch, with its control). Where a run stands is the number of levels done,
+so a run kept after a level (``keep``) resumes from the next.
+"""
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Sequence
+from typing import Generic, Protocol, TypeVar
 
 import numpy as np
 
 from kb.knowledge import KnowledgeBase
-from net.architecture import LevelTargets, Patterns, Probes, architecture
+from net.architecture import Architecture, Batch, LevelTargets, Patterns, Probes, architecture
 from net.config import TrainingConfig
 from net.fidelity import Judge
 from net.results import LevelResult, TrainingRun
@@ -19,6 +29,49 @@ depend on it)."""
 
 Progress = Callable[[int], None]
 """Told how many more iterations every network has done."""
+
+Targets = TypeVar("Targets")
+Told = Callable[[int, float], None]
+"""Told after each level: its index and the seconds it took."""
+
+
+class Curriculum(Protocol, Generic[Targets]):
+    """What an architecture's training supplies to ``through_levels``, level by level."""
+
+    def targets(self, index: int) -> Targets:
+        """Level ``index``'s targets: direct grounding for BG (index 0), grounding transfer
+        from the networks' own outputs (learning off) above; never the symbolic expansion."""
+        ...
+
+    def learn(self, index: int, targets: Targets) -> None:
+        """Train the level on ``targets`` (the optimiser's momentum from rest)."""
+        ...
+
+    def judge(self, index: int, targets: Targets, seconds: float) -> None:
+        """Record what the networks show after level ``index`` (and of the levels before it,
+        to see what it undid); ``seconds`` is what its targets and training took."""
+        ...
+
+
+def through_levels(
+    curriculum: Curriculum[Targets],
+    levels: int,
+    done: int = 0,
+    told: Told | None = None,
+    keep: Callable[[int], None] | None = None,
+) -> None:
+    """Train levels ``done`` … ``levels - 1`` in order: each level's targets, then training on
+    them, then judging; then ``told`` is told, and ``keep`` (given the levels done) may keep
+    the run, which ``done`` resumes."""
+    for index in range(done, levels):
+        started = time.perf_counter()
+        made = curriculum.targets(index)
+        curriculum.learn(index, made)
+        curriculum.judge(index, made, time.perf_counter() - started)
+        if told is not None:
+            told(index, time.perf_counter() - started)
+        if keep is not None and index + 1 < levels:
+            keep(index + 1)
 
 
 def train(
@@ -51,18 +104,45 @@ def train(
         return _in_processes(base, config, seeds, progress, workers)
     model = architecture(config.model)
     model.check(base, config)
-    batch = model.initialise(seeds, base, config)
-    levels: list[LevelTargets] = []
-    words: list[tuple[str, ...]] = []  # per level
-    results: list[LevelResult] = []
-    judge = Judge(base)
-    for level in base.levels:
-        batch.restart()
-        made = model.patterns(base, level, batch)
-        levels.append(made)
-        words.append(level.words)
-        learned = [part.patterns for part in levels]
-        training = Patterns.join(learned) if config.rehearse else made.patterns
+    levels = Levels(base, model, model.initialise(seeds, base, config), progress)
+    through_levels(levels, len(base.levels))
+    batch = levels.batch
+    return TrainingRun(
+        config=config,
+        seeds=batch.seeds,
+        lexicon=base.lexicon,
+        words=base.names,
+        primitives=tuple(word.name for word in base.primitives),
+        levels=tuple(levels.results),
+        weights=batch.weights(),
+        lengths=levels.fidelity.lengths,
+    )
+
+
+class Levels:
+    """The curriculum of a compiled batch (the 2011 and the recurrent networks): targets from
+    the architecture, online learning in chunks of ``CHUNK`` iterations (the RMSE of every
+    level so far probed as it goes), and a ``LevelResult`` per level."""
+
+    def __init__(
+        self, base: KnowledgeBase, model: Architecture, batch: Batch, progress: Progress | None
+    ) -> None:
+        self.base, self.model, self.batch, self.progress = base, model, batch, progress
+        self.fidelity = Judge(base)
+        self.made: list[LevelTargets] = []
+        self.results: list[LevelResult] = []
+        self._curves: tuple[Probes, np.ndarray, np.ndarray] | None = None
+
+    def targets(self, index: int) -> LevelTargets:
+        self.batch.restart()
+        return self.model.patterns(self.base, self.base.levels[index], self.batch)
+
+    def learn(self, index: int, targets: LevelTargets) -> None:
+        """With ``config.rehearse`` the earlier levels' patterns are interleaved."""
+        batch, config = self.batch, self.batch.config
+        self.made.append(targets)
+        learned = [part.patterns for part in self.made]
+        training = Patterns.join(learned) if config.rehearse else targets.patterns
         total = _presentations(config, len(training.inputs))
         every = _presentations(config, len(training.inputs), config.record_every)
         probes = _probes(learned, every)
@@ -73,37 +153,34 @@ def train(
         for start in range(0, total, CHUNK):
             steps = min(CHUNK, total - start)
             batch.train(training, sweeps.take(steps), probes, curves)
-            if progress:
-                progress(steps)
-        produced = [batch.generate(part.words) for part in levels]
-        results.append(
+            if self.progress:
+                self.progress(steps)
+        self._curves = (probes, iterations, curves)
+
+    def judge(self, index: int, targets: LevelTargets, seconds: float) -> None:
+        """Every level so far, judged again: what this one undid (``LevelResult.exact``)."""
+        assert self._curves is not None
+        probes, iterations, curves = self._curves
+        batch, judge, level = self.batch, self.fidelity, self.base.levels[index]
+        words = [self.base.levels[k].words for k in range(index + 1)]
+        produced = [batch.generate(part.words) for part in self.made]
+        pairs = list(zip(words, produced, strict=True))
+        self.results.append(
             LevelResult(
                 level=level,
-                patterns=len(made.patterns.inputs),
+                patterns=len(targets.patterns.inputs),
                 iterations=iterations,
                 curves=curves,
                 retention=batch.probe(probes),
-                exact=tuple(judge.exact_sets(w, p) for w, p in zip(words, produced, strict=True)),
-                exact_sequence=tuple(
-                    judge.exact_sequences(w, p) for w, p in zip(words, produced, strict=True)
-                ),
-                target_exact=judge.exact_sets(level.words, made.reads),
-                target_exact_sequence=judge.exact_sequences(level.words, made.reads),
-                targets=made.targets,
-                outputs=batch.outputs(made.words),
+                exact=tuple(judge.exact_sets(w, p) for w, p in pairs),
+                exact_sequence=tuple(judge.exact_sequences(w, p) for w, p in pairs),
+                target_exact=judge.exact_sets(level.words, targets.reads),
+                target_exact_sequence=judge.exact_sequences(level.words, targets.reads),
+                targets=targets.targets,
+                outputs=batch.outputs(targets.words),
                 hidden=batch.hidden_codes(),
             )
         )
-    return TrainingRun(
-        config=config,
-        seeds=batch.seeds,
-        lexicon=base.lexicon,
-        words=base.names,
-        primitives=tuple(word.name for word in base.primitives),
-        levels=tuple(results),
-        weights=batch.weights(),
-        lengths=judge.lengths,
-    )
 
 
 def _in_processes(

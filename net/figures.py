@@ -76,9 +76,11 @@ def depth_figure(report: Mapping[str, Any], path: Path, title: str | None = None
     """A dictionary run's curves against depth (``kb train --model dictionary``'s report):
     F1 and exact of each level's words just after their level, for grounding transfer, its
     targets and the control trained on the symbolic sets, F1 at the end of the curriculum
-    (what later levels undid), and discriminability."""
-    figure = Figure(figsize=(8.0, 6.4), layout="constrained")
-    fidelity, ranks = figure.subplots(2, 1, sharex=True)
+    (what later levels undid), discriminability, and the forgetting curve: the F1 of every
+    level so far (their sampled words, weighted by the levels' words) measured as later levels
+    train, beside what it was just after each level."""
+    figure = Figure(figsize=(8.0, 9.0), layout="constrained")
+    fidelity, ranks, forgetting = figure.subplots(3, 1, sharex=True)
     levels, control = report["levels"], report["control"]["levels"]
     depth = np.array([level["index"] for level in levels])
 
@@ -101,9 +103,25 @@ def depth_figure(report: Mapping[str, Any], path: Path, title: str | None = None
     curve(ranks, [lv["discriminability"] for lv in control], "control", color="C1")
     ranks.axhline(0.5, color="grey", linestyle="--", linewidth=0.8, label="chance")
     ranks.set_ylabel("discriminability")
-    ranks.set_xlabel("level (depth in the curriculum)")
     ranks.legend(loc="best", fontsize="x-small")
-    for axes in (fidelity, ranks):
+    for role, curve_of, color in (
+        ("transfer", report.get("forgetting", []), "C0"),
+        ("control", report["control"].get("forgetting", []), "C1"),
+    ):
+        after = [point["after"] for point in curve_of]
+        forgetting.plot(
+            after, [p["mean_f1"] for p in curve_of], color=color, marker=".", linewidth=1.0,
+            label=f"{role}: F1 of the levels so far, then",
+        )  # fmt: skip
+        forgetting.plot(
+            after, [p["mean_f1_then"] for p in curve_of], color=color, linestyle=":",
+            linewidth=1.0, label=f"{role}: the same just after each level",
+        )  # fmt: skip
+    forgetting.set_ylabel("F1, levels so far")
+    forgetting.set_ylim(-0.02, 1.02)
+    forgetting.set_xlabel("level (depth in the curriculum; forgetting: levels trained)")
+    forgetting.legend(loc="best", fontsize="x-small")
+    for axes in (fidelity, ranks, forgetting):
         axes.grid(True, alpha=0.2)
     name = report["lexicon"]["name"]
     reading = report["config"]["combine"]

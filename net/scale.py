@@ -7,8 +7,11 @@ the same architecture from the same seed, is given each word's symbolic primitiv
 target instead. Both then train on their targets (``Learner.train_level``). The symbolic sets
 only judge the transfer network (``net.scale_measures``): after its level, each word's
 learned output set against its symbolic one (precision, recall, F1, exact), discriminability,
-and the same of the targets transfer made; at the end, a sample of every level again, to see
-what later levels undid (forgetting).
+and the same of the targets transfer made; and after every few levels
+(``config.forgetting_every``) and after the last, a sample of every level so far again, to see
+what later levels undid (the forgetting curve). The loop over the levels is the one every
+architecture runs through (``net.curriculum.through_levels``); ``DictionaryLevels`` is what
+this architecture supplies to it.
 
 The state after a complete level can be kept (``Progress``) and a run resumed from it; the
 run is then the one it would have been without the stop, bit for bit (the random streams are
@@ -17,9 +20,9 @@ kept with it).
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from itertools import pairwise
 from typing import Any
 
 import numpy as np
@@ -28,6 +31,7 @@ import torch.nn.functional as F
 
 from kb.knowledge import KnowledgeBase
 from net.config import TrainingConfig
+from net.curriculum import through_levels
 from net.scale_measures import Fidelity, discriminability, symbolic_sets, unpacked
 
 PROBE = 256
@@ -245,14 +249,19 @@ class Learner:
         self.seen = int(data["seen"])
 
 
+FORGETTING_POINTS = 20
+"""Measurements of the forgetting curve over a run when ``config.forgetting_every`` is 0."""
+
+
 @dataclass
 class Judged:
-    """What one network showed, level by level: the reported figures, and each level's
-    sampled words with their F1 and exactness right after it (forgetting compares them with
-    the end)."""
+    """What one network showed, level by level: the reported figures, each level's sampled
+    words, and the forgetting curve: after every few levels, each earlier level's sampled
+    words judged again (F1 and exact)."""
 
     levels: list[dict[str, Any]] = field(default_factory=list)
     samples: list[np.ndarray] = field(default_factory=list)
+    curve: list[dict[str, Any]] = field(default_factory=list)
 
 
 def judge_level(
@@ -283,14 +292,42 @@ def judge_level(
     }
 
 
-def forgetting(learner: Learner, tables: Tables, judged: Judged) -> None:
-    """Each level's sampled words judged again with the final network: ``at_end`` (F1 and
-    exact) beside ``sampled``, what they were just after their level."""
-    for record, sample in zip(judged.levels, judged.samples, strict=True):
-        fidelity = Fidelity.of(
-            learner.outputs(sample).numpy() > learner.config.threshold, tables.expected(sample)
-        )
-        record["at_end"] = {"f1": float(fidelity.f1.mean()), "exact": float(fidelity.exact.mean())}
+def forgetting_every(config: TrainingConfig, levels: int) -> int:
+    """Levels between two points of the forgetting curve: ``config.forgetting_every``, or
+    enough for about ``FORGETTING_POINTS`` over ``levels``.
+
+    >>> forgetting_every(TrainingConfig(model="dictionary"), 531)
+    27
+    """
+    return config.forgetting_every or max(1, -(-levels // FORGETTING_POINTS))
+
+
+def remeasured(learner: Learner, tables: Tables, judged: Judged, name: str) -> None:
+    """A point of the forgetting curve: every level's sampled words so far judged again with
+    the network as it is now, beside what they were just after their own level."""
+    sizes = [len(sample) for sample in judged.samples]
+    units = np.concatenate(judged.samples)
+    fidelity = Fidelity.of(
+        learner.outputs(units).numpy() > learner.config.threshold, tables.expected(units)
+    )
+    bounds = np.cumsum([0, *sizes])
+    parts = [slice(a, b) for a, b in pairwise(bounds)]
+    f1 = np.array([fidelity.f1[part].mean() for part in parts])
+    exact = np.array([fidelity.exact[part].mean() for part in parts])
+    weights = np.array([level["words"] for level in judged.levels], dtype=np.float64)
+    judged.curve.append(
+        {
+            "after": len(sizes) - 1,
+            "name": name,
+            "f1": f1.tolist(),
+            "exact": exact.tolist(),
+            "mean_f1": float(np.average(f1, weights=weights)),
+            "mean_exact": float(np.average(exact, weights=weights)),
+            "mean_f1_then": float(
+                np.average([level["sampled"]["f1"] for level in judged.levels], weights=weights)
+            ),
+        }
+    )
 
 
 Told = Callable[[int, float], None]
@@ -331,42 +368,63 @@ def train(
     told: Told | None = None,
     keep: Callable[[Run], None] | None = None,
 ) -> Run:
-    """Train ``run`` through the rest of ``base``'s curriculum; after each level ``told`` is
-    told and ``keep`` may save the run (the state of a complete level)."""
+    """Train ``run`` through the rest of ``base``'s curriculum (``net.curriculum``'s loop);
+    after each level ``told`` is told and ``keep`` may save the run (the state of a complete
+    level)."""
     tables = (tables or Tables.of(base)).first(run.config.levels)
     threads = torch.get_num_threads()
     torch.set_num_threads(THREADS)
+
+    def level_done(index: int, seconds: float) -> None:
+        run.seconds += seconds
+        if told is not None:
+            told(index, seconds)
+
     try:
-        _train(base, run, tables, told, keep)
+        through_levels(
+            DictionaryLevels(base, run, tables),
+            len(tables.levels),
+            run.done,
+            level_done,
+            None if keep is None else lambda done: keep(run),
+        )
     finally:
         torch.set_num_threads(threads)
     return run
 
 
-def _train(
-    base: KnowledgeBase,
-    run: Run,
-    tables: Tables,
-    told: Told | None,
-    keep: Callable[[Run], None] | None,
-) -> None:
-    for index in range(run.done, len(tables.levels)):
-        started = time.perf_counter()
+class DictionaryLevels:
+    """The dictionary run's curriculum (``net.curriculum.Curriculum``): targets by grounding
+    transfer for the transfer network and the symbolic sets for the control, both trained by
+    minibatches, both judged."""
+
+    def __init__(self, base: KnowledgeBase, run: Run, tables: Tables) -> None:
+        self.base, self.run, self.tables = base, run, tables
+        self.every = forgetting_every(run.config, len(tables.levels))
+
+    def targets(self, index: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """The transfer network's targets, and the control's (the symbolic sets)."""
+        tables = self.tables
         units = tables.levels[index]
         expected = torch.from_numpy(tables.expected(units).astype(np.float32))
-        learned = np.concatenate(tables.levels[: index + 1])
         if index == 0:
             direct = torch.zeros_like(expected)
             direct[torch.arange(len(units)), torch.from_numpy(tables.primitive_of[units])] = 1.0
-            targets = direct
-        else:
-            targets = run.transfer.transfer(tables.descriptions[index])
-        target_fidelity = Fidelity.of(targets.numpy() > run.config.threshold, expected.numpy() > 0)
-        passes = run.config.grounding_epochs if index == 0 else run.config.epochs
-        run.transfer.train_level(units, targets, passes)
-        run.control.train_level(units, expected, passes)
-        seconds = time.perf_counter() - started
-        record = _level_header(base, tables, index)
+            return direct, expected
+        return self.run.transfer.transfer(tables.descriptions[index]), expected
+
+    def learn(self, index: int, targets: tuple[torch.Tensor, torch.Tensor]) -> None:
+        config, units = self.run.config, self.tables.levels[index]
+        passes = config.grounding_epochs if index == 0 else config.epochs
+        self.run.transfer.train_level(units, targets[0], passes)
+        self.run.control.train_level(units, targets[1], passes)
+
+    def judge(self, index: int, targets: tuple[torch.Tensor, torch.Tensor], seconds: float) -> None:
+        run, tables = self.run, self.tables
+        threshold = run.config.threshold
+        learned = np.concatenate(tables.levels[: index + 1])
+        target_fidelity = Fidelity.of(targets[0].numpy() > threshold, targets[1].numpy() > 0)
+        record = _level_header(self.base, tables, index)
         run.judged.levels.append(
             {
                 **record,
@@ -378,12 +436,11 @@ def _train(
         run.control_judged.levels.append(
             {**record, **judge_level(run.control, tables, index, learned, run.control_judged)}
         )
+        if (index + 1) % self.every == 0 or index + 1 == len(tables.levels):
+            name = self.base.levels[index].name
+            remeasured(run.transfer, tables, run.judged, name)
+            remeasured(run.control, tables, run.control_judged, name)
         run.done = index + 1
-        run.seconds += time.perf_counter() - started
-        if told is not None:
-            told(index, seconds)
-        if keep is not None and run.done < len(tables.levels):
-            keep(run)
 
 
 def _level_header(base: KnowledgeBase, tables: Tables, index: int) -> dict[str, Any]:
@@ -415,12 +472,15 @@ def overall(levels: Sequence[dict[str, Any]]) -> dict[str, float]:
     return out
 
 
-def finish(base: KnowledgeBase, run: Run, tables: Tables | None = None) -> dict[str, Any]:
-    """Judge forgetting and make the report: per level (``levels``) and over the lexicon
-    (``overall``), for transfer and, under ``control``, for the control."""
-    tables = (tables or Tables.of(base)).first(run.config.levels)
-    forgetting(run.transfer, tables, run.judged)
-    forgetting(run.control, tables, run.control_judged)
+def finish(base: KnowledgeBase, run: Run) -> dict[str, Any]:
+    """The report of a run trained to its end: per level (``levels``, with ``at_end`` the last
+    point of the forgetting curve), over the lexicon (``overall``) and the forgetting curve
+    (``forgetting``), for transfer and, under ``control``, for the control."""
+    for judged in run.judged, run.control_judged:
+        last = judged.curve[-1]
+        assert last["after"] == len(judged.levels) - 1, "finish a run trained to its end"
+        for record, f1, exact in zip(judged.levels, last["f1"], last["exact"], strict=True):
+            record["at_end"] = {"f1": f1, "exact": exact}
     return {
         "lexicon": {
             "name": base.lexicon.name,
@@ -435,9 +495,11 @@ def finish(base: KnowledgeBase, run: Run, tables: Tables | None = None) -> dict[
         "probe": {"words": PROBE, "pool": POOL},
         "overall": overall(run.judged.levels),
         "levels": run.judged.levels,
+        "forgetting": run.judged.curve,
         "control": {
             "overall": overall(run.control_judged.levels),
             "levels": run.control_judged.levels,
+            "forgetting": run.control_judged.curve,
         },
     }
 

@@ -84,7 +84,7 @@ def train(
             saved = time.monotonic()
 
     scale.train(base, run, tables, lambda index, seconds: progress and progress(1), keep)
-    summary = {**scale.finish(base, run, tables), "seconds": round(run.seconds, 3)}
+    summary = {**scale.finish(base, run), "seconds": round(run.seconds, 3)}
     summary["resumed_at_level"] = resumed_at
     if out is not None:
         from net.figures import depth_figure
@@ -130,6 +130,7 @@ def _save(directory: Path, settings: dict[str, Any], run: scale.Run) -> None:
             "seconds": run.seconds,
             "streams": streams,
             "levels": {"transfer": run.judged.levels, "control": run.control_judged.levels},
+            "curves": {"transfer": run.judged.curve, "control": run.control_judged.curve},
         },
     )
 
@@ -164,6 +165,7 @@ def _resumed(
             meta["streams"][role],
         )
         judged.levels = meta["levels"][role]
+        judged.curve = meta["curves"][role]
         judged.samples = [arrays[f"{role}/sample/{k}"] for k in range(len(judged.levels))]
     run.done = int(meta["done"])
     run.seconds = float(meta["seconds"])

@@ -129,8 +129,30 @@ def test_a_stopped_run_resumes_from_its_last_kept_level_with_the_same_result(
     resumed = app.train(base, config, 0, out)
     assert resumed.resumed_at == 3  # the state after level 3 was the last one kept
     assert not app.progress_directory(out).exists()
-    for part in ("levels", "control"):
+    for part in ("levels", "forgetting", "control"):
         assert _without_time(resumed.summary[part]) == _without_time(whole[part])
+
+
+def test_forgetting_is_measured_as_later_levels_train(grounded, tmp_path):
+    """Every ``forgetting_every`` levels and after the last, each level so far is judged
+    again: right after a level its point is what that level reported, and the last point is
+    what the report calls the end."""
+    base = kb.load([grounded], require_motors=False)
+    config = net.TrainingConfig(
+        model="dictionary", epochs=2, grounding_epochs=10, forgetting_every=2
+    )
+    summary = app.train(base, config, 0, tmp_path / "run").summary
+    n = len(summary["levels"])
+    assert n >= 4
+    for role in (summary, summary["control"]):
+        curve = role["forgetting"]
+        assert [point["after"] for point in curve] == sorted({*range(1, n, 2), n - 1})
+        for point in curve:
+            assert len(point["f1"]) == len(point["exact"]) == point["after"] + 1
+            level = role["levels"][point["after"]]
+            assert point["name"] == level["name"]
+            assert point["f1"][-1] == pytest.approx(level["sampled"]["f1"])
+        assert [lv["at_end"]["f1"] for lv in role["levels"]] == curve[-1]["f1"]
 
 
 def _without_time(data: object) -> object:
