@@ -27,7 +27,6 @@ from typing import Any
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 
 from kb.knowledge import KnowledgeBase
 from net.config import TrainingConfig
@@ -173,15 +172,11 @@ class Learner:
         trained_units = np.concatenate([units, self.replay_units[chosen]])
         trained_targets = torch.cat([targets, self.replay_targets[chosen].float()])
         t = self.tensors
-        rows = t["embedding.weight"][torch.from_numpy(trained_units)].clone().requires_grad_()
-        shared = [t["output.weight"], t["output.bias"]]
+        rows = t["embedding.weight"][torch.from_numpy(trained_units)].clone()
+        learned = [rows, t["output.weight"], t["output.bias"]]
         if cfg.bias:
-            shared += [t["hidden_bias"]]
-        for tensor in shared:
-            tensor.requires_grad_()
-        optimiser = torch.optim.Adam(
-            [rows, *shared], lr=cfg.learning_rate, betas=(cfg.momentum, 0.999)
-        )
+            learned.append(t["hidden_bias"])
+        optimiser = torch.optim.Adam(learned, lr=cfg.learning_rate, betas=(cfg.momentum, 0.999))
         order = torch.randperm(n, generator=g)
         at = 0
         for _ in range(steps):
@@ -191,21 +186,34 @@ class Learner:
             at += per_batch
             if replayed:
                 batch = torch.cat([batch, n + torch.randint(replayed, (per_batch,), generator=g)])
-            hidden = torch.sigmoid(cfg.slope * (rows[batch] + t["hidden_bias"]))
-            logits = cfg.slope * (hidden @ t["output.weight"].T + t["output.bias"])
-            loss = F.binary_cross_entropy_with_logits(
-                logits, trained_targets[batch], reduction="sum"
-            ) / len(batch)
-            optimiser.zero_grad(set_to_none=True)
-            loss.backward()
+            grads = self._gradients(rows, batch, trained_targets)
+            for tensor, grad in zip(learned, grads[: len(learned)], strict=True):
+                tensor.grad = grad
             optimiser.step()
-        with torch.no_grad():
-            t["embedding.weight"][torch.from_numpy(trained_units)] = rows.detach()
-        for tensor in shared:
-            tensor.requires_grad_(False)
+        t["embedding.weight"][torch.from_numpy(trained_units)] = rows
+        for tensor in learned:
             tensor.grad = None
         if cfg.rehearse:
             self._remember(units, targets)
+
+    def _gradients(
+        self, rows: torch.Tensor, batch: torch.Tensor, targets: torch.Tensor
+    ) -> list[torch.Tensor]:
+        """The gradients of the minibatch's loss (the binary cross-entropy of its outputs,
+        summed over the outputs, averaged over the patterns) for the rows, the output weights
+        and bias, and the hidden bias: backpropagation written out, each step the operation
+        torch's autograd would do (its ``*_backward`` functions, in its layouts), so the
+        numbers are autograd's, without the loss itself (which only autograd needs)."""
+        t, slope = self.tensors, self.config.slope
+        hidden = torch.sigmoid(slope * (rows[batch] + t["hidden_bias"]))
+        logits = slope * (hidden @ t["output.weight"].T + t["output.bias"])
+        mean = torch.ones(()) / len(batch)
+        # torch's binary_cross_entropy_with_logits_backward: (sigmoid(x) - target) * grad
+        delta = slope * ((logits.sigmoid() - targets[batch]) * mean)
+        output_weight = delta.t().mm(hidden)
+        delta_hidden = slope * torch.ops.aten.sigmoid_backward(delta.mm(t["output.weight"]), hidden)
+        grad_rows = torch.zeros_like(rows).index_put_((batch,), delta_hidden, accumulate=True)
+        return [grad_rows, output_weight, delta.sum(0), delta_hidden.sum(0)]
 
     def _remember(self, units: np.ndarray, targets: torch.Tensor) -> None:
         """Reservoir sampling (algorithm R): the memory holds a uniform sample of at most
