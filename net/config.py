@@ -156,7 +156,7 @@ class TrainingConfig(BaseModel, metaclass=_RaisingConfigError):
         0,
         ge=0,
         description="dictionary model: levels between two measurements of every earlier "
-        "level's fidelity (the forgetting curve; 0: about 20 over the run)",
+        "level's fidelity (the forgetting curve; 0: about 10 over the run)",
     )
     record_every: int = Field(
         100, ge=1, description="iterations between two points of the RMSE curves"

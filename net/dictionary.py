@@ -12,8 +12,10 @@ reservoir sample of ``replay`` earlier patterns, with the targets they were lear
 
 Grounding transfer is the paper's: a word's target is made from the network's own outputs for
 its description words (learning off), combined as ``combine`` says; the symbolic expansion
-(``kb``'s primitive sets) only judges (``net.scale_measures``). The training loop is
-``net.scale``; this module is the architecture and the torch module a user holds.
+(``kb``'s primitive sets) only judges (``net.scale_measures``). It trains through the loop every
+architecture shares (``net.curriculum.through_levels``), to which ``net.scale.DictionaryLevels``
+supplies its targets, its minibatches and its judging (and a control); this module is the
+architecture and the torch module a user holds.
 """
 
 from __future__ import annotations
@@ -69,7 +71,8 @@ class Dictionary(Architecture):
     def _not_curriculum() -> ConfigError:
         return ConfigError(
             "settings",
-            "model 'dictionary' is trained by its own loop (net.scale.train), not net.train",
+            "model 'dictionary' trains with its control and its own report (net.scale.train, "
+            "through net.curriculum's loop), not as a batch of seeds (net.train)",
             "call net.scale.train, or kb train --model dictionary",
         )
 

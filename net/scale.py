@@ -32,6 +32,7 @@ from kb.knowledge import KnowledgeBase
 from net.config import TrainingConfig
 from net.curriculum import through_levels
 from net.scale_measures import Fidelity, discriminability, symbolic_sets, unpacked
+from net.transfer import transfer_targets
 
 PROBE = 256
 """Words of a level sampled for discriminability and, at the end, for forgetting."""
@@ -47,12 +48,10 @@ CHUNK = 2048
 
 @dataclass(frozen=True)
 class Tables:
-    """The lexicon as arrays: each level's word units and its words' descriptions, and every
-    word's symbolic primitive set (packed bits, judging only)."""
+    """The lexicon as arrays: each level's word units, and every word's symbolic primitive set
+    (packed bits, judging only)."""
 
     levels: tuple[np.ndarray, ...]
-    descriptions: tuple[tuple[np.ndarray, np.ndarray], ...]
-    """Per level: the description words' units, all in a row, and each word's count of them."""
     sets: np.ndarray
     n_primitives: int
     primitive_of: np.ndarray
@@ -60,19 +59,15 @@ class Tables:
 
     @classmethod
     def of(cls, base: KnowledgeBase) -> Tables:
-        levels, descriptions = [], []
-        for level in base.levels:
-            units = np.array([base.index(name) for name in level.words], dtype=np.int64)
-            used = [base[name].description for name in level.words]
-            flat = np.array([base.index(name) for d in used for name in d], dtype=np.int64)
-            levels.append(units)
-            descriptions.append((flat, np.array([len(d) for d in used], dtype=np.int64)))
+        levels = [
+            np.array([base.index(name) for name in level.words], dtype=np.int64)
+            for level in base.levels
+        ]
         primitive_of = np.full(len(base.names), -1, dtype=np.int64)
         for i, word in enumerate(base.primitives):
             primitive_of[base.index(word.name)] = i
         return cls(
             tuple(levels),
-            tuple(descriptions),
             symbolic_sets(base),
             len(base.primitives),
             primitive_of,
@@ -84,7 +79,6 @@ class Tables:
             return self
         return Tables(
             self.levels[:levels],
-            self.descriptions[:levels],
             self.sets,
             self.n_primitives,
             self.primitive_of,
@@ -133,31 +127,6 @@ class Learner:
             hidden = torch.sigmoid(slope * (rows + t["hidden_bias"]))
             parts.append(torch.sigmoid(slope * (hidden @ t["output.weight"].T + t["output.bias"])))
         return torch.cat(parts) if parts else torch.zeros((0, len(t["output.bias"])))
-
-    def transfer(self, description: tuple[np.ndarray, np.ndarray]) -> torch.Tensor:
-        """Grounding transfer: each word's target made of its description words' outputs
-        (learning off), combined as ``config.combine`` says; shape (words, primitives)."""
-        flat, counts = description
-        used, column = np.unique(flat, return_inverse=True)
-        stored = self.outputs(used)
-        if self.config.combine == "readout":
-            stored = (stored > self.config.threshold).float()
-        owner = torch.from_numpy(np.repeat(np.arange(len(counts)), counts))
-        column_t = torch.from_numpy(column)
-        targets = torch.zeros((len(counts), stored.shape[1]))
-        for start in range(0, len(flat), 8 * CHUNK):
-            part = slice(start, start + 8 * CHUNK)
-            gathered = stored[column_t[part]]
-            if self.config.combine in ("max", "readout"):
-                rows = owner[part][:, None].expand(-1, gathered.shape[1])
-                targets.scatter_reduce_(0, rows, gathered, "amax", include_self=True)
-            else:
-                targets.index_add_(0, owner[part], gathered)
-        if self.config.combine == "mean":
-            targets /= torch.from_numpy(counts).float()[:, None]
-        elif self.config.combine == "sum-clipped":
-            targets.clamp_(max=1.0)
-        return targets
 
     def train_level(self, units: np.ndarray, targets: torch.Tensor, passes: int) -> None:
         """Train the level's words on ``targets`` for ``passes`` passes of minibatches of
@@ -257,7 +226,7 @@ class Learner:
         self.seen = int(data["seen"])
 
 
-FORGETTING_POINTS = 20
+FORGETTING_POINTS = 10
 """Measurements of the forgetting curve over a run when ``config.forgetting_every`` is 0."""
 
 
@@ -305,7 +274,7 @@ def forgetting_every(config: TrainingConfig, levels: int) -> int:
     enough for about ``FORGETTING_POINTS`` over ``levels``.
 
     >>> forgetting_every(TrainingConfig(model="dictionary"), 531)
-    27
+    54
     """
     return config.forgetting_every or max(1, -(-levels // FORGETTING_POINTS))
 
@@ -419,7 +388,15 @@ class DictionaryLevels:
             direct = torch.zeros_like(expected)
             direct[torch.arange(len(units)), torch.from_numpy(tables.primitive_of[units])] = 1.0
             return direct, expected
-        return self.run.transfer.transfer(tables.descriptions[index]), expected
+        config, learner = self.run.config, self.run.transfer
+        made = transfer_targets(
+            self.base,
+            self.base.levels[index].words,
+            lambda used: learner.outputs(used).numpy()[None],
+            config.combine,
+            config.threshold,
+        )
+        return torch.from_numpy(made[0].astype(np.float32)), expected
 
     def learn(self, index: int, targets: tuple[torch.Tensor, torch.Tensor]) -> None:
         config, units = self.run.config, self.tables.levels[index]

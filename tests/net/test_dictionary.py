@@ -175,12 +175,12 @@ def test_the_dictionary_loop_judges_against_the_symbolic_sets_it_never_trains_on
     """Transfer's targets come from the network: a network whose primitives read nothing out
     passes on nothing (readout), whatever the symbolic sets say."""
     base = kb.load([grounded], require_motors=False)
-    tables = scale.Tables.of(base)
     config = net.TrainingConfig(model="dictionary", combine="readout")
-    learner = scale.Learner(len(base.names), len(base.primitives), config, 0)
-    learner.tensors["output.bias"][:] = -50.0  # every output off
-    assert learner.transfer(tables.descriptions[1]).sum() == 0.0
-    assert tables.expected(tables.levels[1]).sum() > 0
+    run = scale.start(base, config, 0)
+    run.transfer.tensors["output.bias"][:] = -50.0  # every output off
+    targets, control = scale.DictionaryLevels(base, run, scale.Tables.of(base)).targets(1)
+    assert targets.sum() == 0.0
+    assert control.sum() > 0
 
 
 def test_the_2011_network_refuses_a_dictionary_it_cannot_hold(
