@@ -124,8 +124,8 @@ def main() -> None:
 
 
 def so_far(lexicon: Path, progress: Path, figure: Path) -> None:
-    """The report of the levels a run still going has kept (no forgetting yet: it is measured
-    at the end), as ``kb train`` prints it, and its curves."""
+    """The report of the levels a run still going has kept (no figures at the end yet; the
+    forgetting curve so far), as ``kb train`` prints it, and its curves."""
     import kb
     from groundwork.cli.network import dictionary_text
     from net.figures import depth_figure
@@ -134,6 +134,7 @@ def so_far(lexicon: Path, progress: Path, figure: Path) -> None:
     base = kb.load([lexicon], require_motors=False)
     kept = json.loads((progress / "state.json").read_text(encoding="utf-8"))
     mine, control = kept["levels"]["transfer"], kept["levels"]["control"]
+    curves = kept.get("curves", {})
     report = {
         "lexicon": {"name": base.lexicon.name},
         "words": len(base.names),
@@ -142,7 +143,12 @@ def so_far(lexicon: Path, progress: Path, figure: Path) -> None:
         "seconds": kept["seconds"],
         "overall": overall(mine),
         "levels": mine,
-        "control": {"overall": overall(control), "levels": control},
+        "forgetting": curves.get("transfer", []),
+        "control": {
+            "overall": overall(control),
+            "levels": control,
+            "forgetting": curves.get("control", []),
+        },
     }
     print(dictionary_text(report))
     print(f"\n{len(mine)} of {len(base.levels)} levels kept, {kept['seconds']:.0f} s of training")

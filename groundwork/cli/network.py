@@ -309,6 +309,21 @@ def dictionary_text(summary: dict[str, Any]) -> str:
             + " | ".join(cells)
             + " |"
         )
+    curves = summary.get("forgetting", []), summary["control"].get("forgetting", [])
+    if curves[0]:
+        lines += [
+            "",
+            "Forgetting: mean F1 of the levels so far, measured after the level named (just "
+            "after each level in brackets)",
+            "",
+            "| after | transfer | control |",
+            "|---|---|---|",
+        ]
+        for mine, theirs in zip(*curves, strict=True):
+            lines.append(
+                f"| {mine['name']} | {mine['mean_f1']:.3f} ({mine['mean_f1_then']:.3f}) | "
+                f"{theirs['mean_f1']:.3f} ({theirs['mean_f1_then']:.3f}) |"
+            )
     return "\n".join(lines)
 
 

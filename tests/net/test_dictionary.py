@@ -12,6 +12,7 @@ import kb
 import net
 from groundwork.app import scale as app
 from groundwork.cli import cli
+from groundwork.cli.network import dictionary_text
 from net import scale
 from net.transfer import transfer_targets
 
@@ -153,6 +154,10 @@ def test_forgetting_is_measured_as_later_levels_train(grounded, tmp_path):
             assert point["name"] == level["name"]
             assert point["f1"][-1] == pytest.approx(level["sampled"]["f1"])
         assert [lv["at_end"]["f1"] for lv in role["levels"]] == curve[-1]["f1"]
+    last = summary["forgetting"][-1]
+    assert f"| {last['name']} | {last['mean_f1']:.3f} ({last['mean_f1_then']:.3f}) |" in (
+        dictionary_text(summary)
+    )
 
 
 def _without_time(data: object) -> object:
