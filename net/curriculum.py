@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from typing import Generic, Protocol, TypeVar
+from typing import Protocol, TypeVar
 
 import numpy as np
 
@@ -35,7 +35,7 @@ Told = Callable[[int, float], None]
 """Told after each level: its index and the seconds it took."""
 
 
-class Curriculum(Protocol, Generic[Targets]):
+class Curriculum(Protocol[Targets]):
     """What an architecture's training supplies to ``through_levels``, level by level."""
 
     def targets(self, index: int) -> Targets:
@@ -134,6 +134,7 @@ class Levels:
         self._curves: tuple[Probes, np.ndarray, np.ndarray] | None = None
 
     def targets(self, index: int) -> LevelTargets:
+        """The momentum brought to rest first, then the architecture's patterns."""
         self.batch.restart()
         return self.model.patterns(self.base, self.base.levels[index], self.batch)
 
