@@ -7,8 +7,11 @@ the same architecture from the same seed, is given each word's symbolic primitiv
 target instead. Both then train on their targets (``Learner.train_level``). The symbolic sets
 only judge the transfer network (``net.scale_measures``): after its level, each word's
 learned output set against its symbolic one (precision, recall, F1, exact), discriminability,
-and the same of the targets transfer made; at the end, a sample of every level again, to see
-what later levels undid (forgetting).
+and the same of the targets transfer made; and after every few levels
+(``config.forgetting_every``) and after the last, a sample of every level so far again, to see
+what later levels undid (the forgetting curve). The loop over the levels is the one every
+architecture runs through (``net.curriculum.through_levels``); ``DictionaryLevels`` is what
+this architecture supplies to it.
 
 The state after a complete level can be kept (``Progress``) and a run resumed from it; the
 run is then the one it would have been without the stop, bit for bit (the random streams are
@@ -17,18 +20,19 @@ kept with it).
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from itertools import pairwise
 from typing import Any
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 
 from kb.knowledge import KnowledgeBase
 from net.config import TrainingConfig
+from net.curriculum import through_levels
 from net.scale_measures import Fidelity, discriminability, symbolic_sets, unpacked
+from net.transfer import transfer_targets
 
 PROBE = 256
 """Words of a level sampled for discriminability and, at the end, for forgetting."""
@@ -44,12 +48,10 @@ CHUNK = 2048
 
 @dataclass(frozen=True)
 class Tables:
-    """The lexicon as arrays: each level's word units and its words' descriptions, and every
-    word's symbolic primitive set (packed bits, judging only)."""
+    """The lexicon as arrays: each level's word units, and every word's symbolic primitive set
+    (packed bits, judging only)."""
 
     levels: tuple[np.ndarray, ...]
-    descriptions: tuple[tuple[np.ndarray, np.ndarray], ...]
-    """Per level: the description words' units, all in a row, and each word's count of them."""
     sets: np.ndarray
     n_primitives: int
     primitive_of: np.ndarray
@@ -57,19 +59,15 @@ class Tables:
 
     @classmethod
     def of(cls, base: KnowledgeBase) -> Tables:
-        levels, descriptions = [], []
-        for level in base.levels:
-            units = np.array([base.index(name) for name in level.words], dtype=np.int64)
-            used = [base[name].description for name in level.words]
-            flat = np.array([base.index(name) for d in used for name in d], dtype=np.int64)
-            levels.append(units)
-            descriptions.append((flat, np.array([len(d) for d in used], dtype=np.int64)))
+        levels = [
+            np.array([base.index(name) for name in level.words], dtype=np.int64)
+            for level in base.levels
+        ]
         primitive_of = np.full(len(base.names), -1, dtype=np.int64)
         for i, word in enumerate(base.primitives):
             primitive_of[base.index(word.name)] = i
         return cls(
             tuple(levels),
-            tuple(descriptions),
             symbolic_sets(base),
             len(base.primitives),
             primitive_of,
@@ -81,7 +79,6 @@ class Tables:
             return self
         return Tables(
             self.levels[:levels],
-            self.descriptions[:levels],
             self.sets,
             self.n_primitives,
             self.primitive_of,
@@ -131,31 +128,6 @@ class Learner:
             parts.append(torch.sigmoid(slope * (hidden @ t["output.weight"].T + t["output.bias"])))
         return torch.cat(parts) if parts else torch.zeros((0, len(t["output.bias"])))
 
-    def transfer(self, description: tuple[np.ndarray, np.ndarray]) -> torch.Tensor:
-        """Grounding transfer: each word's target made of its description words' outputs
-        (learning off), combined as ``config.combine`` says; shape (words, primitives)."""
-        flat, counts = description
-        used, column = np.unique(flat, return_inverse=True)
-        stored = self.outputs(used)
-        if self.config.combine == "readout":
-            stored = (stored > self.config.threshold).float()
-        owner = torch.from_numpy(np.repeat(np.arange(len(counts)), counts))
-        column_t = torch.from_numpy(column)
-        targets = torch.zeros((len(counts), stored.shape[1]))
-        for start in range(0, len(flat), 8 * CHUNK):
-            part = slice(start, start + 8 * CHUNK)
-            gathered = stored[column_t[part]]
-            if self.config.combine in ("max", "readout"):
-                rows = owner[part][:, None].expand(-1, gathered.shape[1])
-                targets.scatter_reduce_(0, rows, gathered, "amax", include_self=True)
-            else:
-                targets.index_add_(0, owner[part], gathered)
-        if self.config.combine == "mean":
-            targets /= torch.from_numpy(counts).float()[:, None]
-        elif self.config.combine == "sum-clipped":
-            targets.clamp_(max=1.0)
-        return targets
-
     def train_level(self, units: np.ndarray, targets: torch.Tensor, passes: int) -> None:
         """Train the level's words on ``targets`` for ``passes`` passes of minibatches of
         ``batch_size`` of them (Adam from rest), each joined by as many replayed earlier
@@ -169,15 +141,11 @@ class Learner:
         trained_units = np.concatenate([units, self.replay_units[chosen]])
         trained_targets = torch.cat([targets, self.replay_targets[chosen].float()])
         t = self.tensors
-        rows = t["embedding.weight"][torch.from_numpy(trained_units)].clone().requires_grad_()
-        shared = [t["output.weight"], t["output.bias"]]
+        rows = t["embedding.weight"][torch.from_numpy(trained_units)].clone()
+        learned = [rows, t["output.weight"], t["output.bias"]]
         if cfg.bias:
-            shared += [t["hidden_bias"]]
-        for tensor in shared:
-            tensor.requires_grad_()
-        optimiser = torch.optim.Adam(
-            [rows, *shared], lr=cfg.learning_rate, betas=(cfg.momentum, 0.999)
-        )
+            learned.append(t["hidden_bias"])
+        optimiser = torch.optim.Adam(learned, lr=cfg.learning_rate, betas=(cfg.momentum, 0.999))
         order = torch.randperm(n, generator=g)
         at = 0
         for _ in range(steps):
@@ -187,21 +155,34 @@ class Learner:
             at += per_batch
             if replayed:
                 batch = torch.cat([batch, n + torch.randint(replayed, (per_batch,), generator=g)])
-            hidden = torch.sigmoid(cfg.slope * (rows[batch] + t["hidden_bias"]))
-            logits = cfg.slope * (hidden @ t["output.weight"].T + t["output.bias"])
-            loss = F.binary_cross_entropy_with_logits(
-                logits, trained_targets[batch], reduction="sum"
-            ) / len(batch)
-            optimiser.zero_grad(set_to_none=True)
-            loss.backward()
+            grads = self._gradients(rows, batch, trained_targets)
+            for tensor, grad in zip(learned, grads[: len(learned)], strict=True):
+                tensor.grad = grad
             optimiser.step()
-        with torch.no_grad():
-            t["embedding.weight"][torch.from_numpy(trained_units)] = rows.detach()
-        for tensor in shared:
-            tensor.requires_grad_(False)
+        t["embedding.weight"][torch.from_numpy(trained_units)] = rows
+        for tensor in learned:
             tensor.grad = None
         if cfg.rehearse:
             self._remember(units, targets)
+
+    def _gradients(
+        self, rows: torch.Tensor, batch: torch.Tensor, targets: torch.Tensor
+    ) -> list[torch.Tensor]:
+        """The gradients of the minibatch's loss (the binary cross-entropy of its outputs,
+        summed over the outputs, averaged over the patterns) for the rows, the output weights
+        and bias, and the hidden bias: backpropagation written out, each step the operation
+        torch's autograd would do (its ``*_backward`` functions, in its layouts), so the
+        numbers are autograd's, without the loss itself (which only autograd needs)."""
+        t, slope = self.tensors, self.config.slope
+        hidden = torch.sigmoid(slope * (rows[batch] + t["hidden_bias"]))
+        logits = slope * (hidden @ t["output.weight"].T + t["output.bias"])
+        mean = torch.ones(()) / len(batch)
+        # torch's binary_cross_entropy_with_logits_backward: (sigmoid(x) - target) * grad
+        delta = slope * ((logits.sigmoid() - targets[batch]) * mean)
+        output_weight = delta.t().mm(hidden)
+        delta_hidden = slope * torch.ops.aten.sigmoid_backward(delta.mm(t["output.weight"]), hidden)
+        grad_rows = torch.zeros_like(rows).index_put_((batch,), delta_hidden, accumulate=True)
+        return [grad_rows, output_weight, delta.sum(0), delta_hidden.sum(0)]
 
     def _remember(self, units: np.ndarray, targets: torch.Tensor) -> None:
         """Reservoir sampling (algorithm R): the memory holds a uniform sample of at most
@@ -245,14 +226,19 @@ class Learner:
         self.seen = int(data["seen"])
 
 
+FORGETTING_POINTS = 10
+"""Measurements of the forgetting curve over a run when ``config.forgetting_every`` is 0."""
+
+
 @dataclass
 class Judged:
-    """What one network showed, level by level: the reported figures, and each level's
-    sampled words with their F1 and exactness right after it (forgetting compares them with
-    the end)."""
+    """What one network showed, level by level: the reported figures, each level's sampled
+    words, and the forgetting curve: after every few levels, each earlier level's sampled
+    words judged again (F1 and exact)."""
 
     levels: list[dict[str, Any]] = field(default_factory=list)
     samples: list[np.ndarray] = field(default_factory=list)
+    curve: list[dict[str, Any]] = field(default_factory=list)
 
 
 def judge_level(
@@ -283,14 +269,42 @@ def judge_level(
     }
 
 
-def forgetting(learner: Learner, tables: Tables, judged: Judged) -> None:
-    """Each level's sampled words judged again with the final network: ``at_end`` (F1 and
-    exact) beside ``sampled``, what they were just after their level."""
-    for record, sample in zip(judged.levels, judged.samples, strict=True):
-        fidelity = Fidelity.of(
-            learner.outputs(sample).numpy() > learner.config.threshold, tables.expected(sample)
-        )
-        record["at_end"] = {"f1": float(fidelity.f1.mean()), "exact": float(fidelity.exact.mean())}
+def forgetting_every(config: TrainingConfig, levels: int) -> int:
+    """Levels between two points of the forgetting curve: ``config.forgetting_every``, or
+    enough for about ``FORGETTING_POINTS`` over ``levels``.
+
+    >>> forgetting_every(TrainingConfig(model="dictionary"), 531)
+    54
+    """
+    return config.forgetting_every or max(1, -(-levels // FORGETTING_POINTS))
+
+
+def remeasured(learner: Learner, tables: Tables, judged: Judged, name: str) -> None:
+    """A point of the forgetting curve: every level's sampled words so far judged again with
+    the network as it is now, beside what they were just after their own level."""
+    sizes = [len(sample) for sample in judged.samples]
+    units = np.concatenate(judged.samples)
+    fidelity = Fidelity.of(
+        learner.outputs(units).numpy() > learner.config.threshold, tables.expected(units)
+    )
+    bounds = np.cumsum([0, *sizes])
+    parts = [slice(a, b) for a, b in pairwise(bounds)]
+    f1 = np.array([fidelity.f1[part].mean() for part in parts])
+    exact = np.array([fidelity.exact[part].mean() for part in parts])
+    weights = np.array([level["words"] for level in judged.levels], dtype=np.float64)
+    judged.curve.append(
+        {
+            "after": len(sizes) - 1,
+            "name": name,
+            "f1": f1.tolist(),
+            "exact": exact.tolist(),
+            "mean_f1": float(np.average(f1, weights=weights)),
+            "mean_exact": float(np.average(exact, weights=weights)),
+            "mean_f1_then": float(
+                np.average([level["sampled"]["f1"] for level in judged.levels], weights=weights)
+            ),
+        }
+    )
 
 
 Told = Callable[[int, float], None]
@@ -331,42 +345,71 @@ def train(
     told: Told | None = None,
     keep: Callable[[Run], None] | None = None,
 ) -> Run:
-    """Train ``run`` through the rest of ``base``'s curriculum; after each level ``told`` is
-    told and ``keep`` may save the run (the state of a complete level)."""
+    """Train ``run`` through the rest of ``base``'s curriculum (``net.curriculum``'s loop);
+    after each level ``told`` is told and ``keep`` may save the run (the state of a complete
+    level)."""
     tables = (tables or Tables.of(base)).first(run.config.levels)
     threads = torch.get_num_threads()
     torch.set_num_threads(THREADS)
+
+    def level_done(index: int, seconds: float) -> None:
+        run.seconds += seconds
+        if told is not None:
+            told(index, seconds)
+
     try:
-        _train(base, run, tables, told, keep)
+        through_levels(
+            DictionaryLevels(base, run, tables),
+            len(tables.levels),
+            run.done,
+            level_done,
+            None if keep is None else lambda done: keep(run),
+        )
     finally:
         torch.set_num_threads(threads)
     return run
 
 
-def _train(
-    base: KnowledgeBase,
-    run: Run,
-    tables: Tables,
-    told: Told | None,
-    keep: Callable[[Run], None] | None,
-) -> None:
-    for index in range(run.done, len(tables.levels)):
-        started = time.perf_counter()
+class DictionaryLevels:
+    """The dictionary run's curriculum (``net.curriculum.Curriculum``): targets by grounding
+    transfer for the transfer network and the symbolic sets for the control, both trained by
+    minibatches, both judged."""
+
+    def __init__(self, base: KnowledgeBase, run: Run, tables: Tables) -> None:
+        self.base, self.run, self.tables = base, run, tables
+        self.every = forgetting_every(run.config, len(tables.levels))
+
+    def targets(self, index: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """The transfer network's targets, and the control's (the symbolic sets)."""
+        tables = self.tables
         units = tables.levels[index]
         expected = torch.from_numpy(tables.expected(units).astype(np.float32))
-        learned = np.concatenate(tables.levels[: index + 1])
         if index == 0:
             direct = torch.zeros_like(expected)
             direct[torch.arange(len(units)), torch.from_numpy(tables.primitive_of[units])] = 1.0
-            targets = direct
-        else:
-            targets = run.transfer.transfer(tables.descriptions[index])
-        target_fidelity = Fidelity.of(targets.numpy() > run.config.threshold, expected.numpy() > 0)
-        passes = run.config.grounding_epochs if index == 0 else run.config.epochs
-        run.transfer.train_level(units, targets, passes)
-        run.control.train_level(units, expected, passes)
-        seconds = time.perf_counter() - started
-        record = _level_header(base, tables, index)
+            return direct, expected
+        config, learner = self.run.config, self.run.transfer
+        made = transfer_targets(
+            self.base,
+            self.base.levels[index].words,
+            lambda used: learner.outputs(used).numpy()[None],
+            config.combine,
+            config.threshold,
+        )
+        return torch.from_numpy(made[0].astype(np.float32)), expected
+
+    def learn(self, index: int, targets: tuple[torch.Tensor, torch.Tensor]) -> None:
+        config, units = self.run.config, self.tables.levels[index]
+        passes = config.grounding_epochs if index == 0 else config.epochs
+        self.run.transfer.train_level(units, targets[0], passes)
+        self.run.control.train_level(units, targets[1], passes)
+
+    def judge(self, index: int, targets: tuple[torch.Tensor, torch.Tensor], seconds: float) -> None:
+        run, tables = self.run, self.tables
+        threshold = run.config.threshold
+        learned = np.concatenate(tables.levels[: index + 1])
+        target_fidelity = Fidelity.of(targets[0].numpy() > threshold, targets[1].numpy() > 0)
+        record = _level_header(self.base, tables, index)
         run.judged.levels.append(
             {
                 **record,
@@ -378,12 +421,11 @@ def _train(
         run.control_judged.levels.append(
             {**record, **judge_level(run.control, tables, index, learned, run.control_judged)}
         )
+        if (index + 1) % self.every == 0 or index + 1 == len(tables.levels):
+            name = self.base.levels[index].name
+            remeasured(run.transfer, tables, run.judged, name)
+            remeasured(run.control, tables, run.control_judged, name)
         run.done = index + 1
-        run.seconds += time.perf_counter() - started
-        if told is not None:
-            told(index, seconds)
-        if keep is not None and run.done < len(tables.levels):
-            keep(run)
 
 
 def _level_header(base: KnowledgeBase, tables: Tables, index: int) -> dict[str, Any]:
@@ -415,12 +457,15 @@ def overall(levels: Sequence[dict[str, Any]]) -> dict[str, float]:
     return out
 
 
-def finish(base: KnowledgeBase, run: Run, tables: Tables | None = None) -> dict[str, Any]:
-    """Judge forgetting and make the report: per level (``levels``) and over the lexicon
-    (``overall``), for transfer and, under ``control``, for the control."""
-    tables = (tables or Tables.of(base)).first(run.config.levels)
-    forgetting(run.transfer, tables, run.judged)
-    forgetting(run.control, tables, run.control_judged)
+def finish(base: KnowledgeBase, run: Run) -> dict[str, Any]:
+    """The report of a run trained to its end: per level (``levels``, with ``at_end`` the last
+    point of the forgetting curve), over the lexicon (``overall``) and the forgetting curve
+    (``forgetting``), for transfer and, under ``control``, for the control."""
+    for judged in run.judged, run.control_judged:
+        last = judged.curve[-1]
+        assert last["after"] == len(judged.levels) - 1, "finish a run trained to its end"
+        for record, f1, exact in zip(judged.levels, last["f1"], last["exact"], strict=True):
+            record["at_end"] = {"f1": f1, "exact": exact}
     return {
         "lexicon": {
             "name": base.lexicon.name,
@@ -435,9 +480,11 @@ def finish(base: KnowledgeBase, run: Run, tables: Tables | None = None) -> dict[
         "probe": {"words": PROBE, "pool": POOL},
         "overall": overall(run.judged.levels),
         "levels": run.judged.levels,
+        "forgetting": run.judged.curve,
         "control": {
             "overall": overall(run.control_judged.levels),
             "levels": run.control_judged.levels,
+            "forgetting": run.control_judged.curve,
         },
     }
 

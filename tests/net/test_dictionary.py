@@ -12,6 +12,7 @@ import kb
 import net
 from groundwork.app import scale as app
 from groundwork.cli import cli
+from groundwork.cli.network import dictionary_text
 from net import scale
 from net.transfer import transfer_targets
 
@@ -129,8 +130,34 @@ def test_a_stopped_run_resumes_from_its_last_kept_level_with_the_same_result(
     resumed = app.train(base, config, 0, out)
     assert resumed.resumed_at == 3  # the state after level 3 was the last one kept
     assert not app.progress_directory(out).exists()
-    for part in ("levels", "control"):
+    for part in ("levels", "forgetting", "control"):
         assert _without_time(resumed.summary[part]) == _without_time(whole[part])
+
+
+def test_forgetting_is_measured_as_later_levels_train(grounded, tmp_path):
+    """Every ``forgetting_every`` levels and after the last, each level so far is judged
+    again: right after a level its point is what that level reported, and the last point is
+    what the report calls the end."""
+    base = kb.load([grounded], require_motors=False)
+    config = net.TrainingConfig(
+        model="dictionary", epochs=2, grounding_epochs=10, forgetting_every=2
+    )
+    summary = app.train(base, config, 0, tmp_path / "run").summary
+    n = len(summary["levels"])
+    assert n >= 4
+    for role in (summary, summary["control"]):
+        curve = role["forgetting"]
+        assert [point["after"] for point in curve] == sorted({*range(1, n, 2), n - 1})
+        for point in curve:
+            assert len(point["f1"]) == len(point["exact"]) == point["after"] + 1
+            level = role["levels"][point["after"]]
+            assert point["name"] == level["name"]
+            assert point["f1"][-1] == pytest.approx(level["sampled"]["f1"])
+        assert [lv["at_end"]["f1"] for lv in role["levels"]] == curve[-1]["f1"]
+    last = summary["forgetting"][-1]
+    assert f"| {last['name']} | {last['mean_f1']:.3f} ({last['mean_f1_then']:.3f}) |" in (
+        dictionary_text(summary)
+    )
 
 
 def _without_time(data: object) -> object:
@@ -153,12 +180,12 @@ def test_the_dictionary_loop_judges_against_the_symbolic_sets_it_never_trains_on
     """Transfer's targets come from the network: a network whose primitives read nothing out
     passes on nothing (readout), whatever the symbolic sets say."""
     base = kb.load([grounded], require_motors=False)
-    tables = scale.Tables.of(base)
     config = net.TrainingConfig(model="dictionary", combine="readout")
-    learner = scale.Learner(len(base.names), len(base.primitives), config, 0)
-    learner.tensors["output.bias"][:] = -50.0  # every output off
-    assert learner.transfer(tables.descriptions[1]).sum() == 0.0
-    assert tables.expected(tables.levels[1]).sum() > 0
+    run = scale.start(base, config, 0)
+    run.transfer.tensors["output.bias"][:] = -50.0  # every output off
+    targets, control = scale.DictionaryLevels(base, run, scale.Tables.of(base)).targets(1)
+    assert targets.sum() == 0.0
+    assert control.sum() > 0
 
 
 def test_the_2011_network_refuses_a_dictionary_it_cannot_hold(
