@@ -28,6 +28,7 @@ The API, smallest first::
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
@@ -45,6 +46,9 @@ MAX_DEPTH = 64
 
 MAX_REPAIRS = 10
 """Syntax errors repaired (and the file read again) before the reader gives up on the rest."""
+
+LINE_BREAK = re.compile("\r\n|[\r\n\x85\u2028\u2029]")
+"""The line breaks libyaml counts lines by (YAML 1.1's), so a mark's line is an index here."""
 
 
 class Kind(StrEnum):
@@ -200,14 +204,14 @@ def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
             return Parsed(root, syntax + problems, skipped)
         except yaml.MarkedYAMLError as error:
             if lines is None:
-                lines = text.split("\n")
+                lines = LINE_BREAK.split(text)
             found = diagnose(error, lines)
             problem = Problem(Kind.SYNTAX, found.line, found.column, found.message, found.hint)
             repaired = found.repaired
         except yaml.YAMLError as error:  # a reader error: a character YAML does not allow
             position = getattr(error, "position", 0)
-            line = text.count("\n", 0, position) + 1
-            start = text.rfind("\n", 0, position) + 1
+            breaks = [match.end() for match in LINE_BREAK.finditer(text, 0, position)]
+            line, start = len(breaks) + 1, breaks[-1] if breaks else 0
             character = getattr(error, "character", 0)
             code = f"#x{ord(character) if isinstance(character, str) else character:04x}"
             problem = Problem(
@@ -217,7 +221,7 @@ def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
                 f"not valid YAML: the control character {code} is not allowed",
                 'remove it (write it escaped inside double quotes if it is meant: "\\x07")',
             )
-            lines = text.split("\n")
+            lines = LINE_BREAK.split(text)
             row = lines[line - 1]
             repaired = row[: position - start] + " " + row[position - start + 1 :]
         syntax.append(problem)

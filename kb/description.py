@@ -128,9 +128,10 @@ class DescriptionReader:
                     return self.bad_description(owner, where, f"{token!r} ends in a comma")
                 tokens.append((token, where))
         if node.value.split()[-1] == CONNECTIVE:
-            return self.bad_description(
-                owner, (node.end_line, node.end_column), "the description ends in 'and'"
-            )
+            # a block scalar ends on the next entry's line: it is reported where it starts
+            block = node.style in ("|", ">")
+            end = (node.line, node.column) if block else (node.end_line, node.end_column)
+            return self.bad_description(owner, end, "the description ends in 'and'")
         return tokens
 
     def bad_description(

@@ -5,7 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from enum import StrEnum
 from functools import cached_property
 from typing import Annotated
@@ -100,6 +100,22 @@ class Word:
         """Where the word's name is written (kept flat: a big lexicon has many)."""
         return Position(file=self.file, line=self.line, column=self.column)
 
+    def moved(self, lines: int) -> Word:
+        """The same word written ``lines`` lines lower (higher if negative).
+
+        Its fields were validated when it was read, and moving it changes none but its lines:
+        the copy is made slot by slot, not validated again (a third of the cost, which counts
+        when an edit moves every word below it).
+        """
+        copy = object.__new__(Word)
+        for name in _FIELDS:
+            object.__setattr__(copy, name, getattr(self, name))
+        object.__setattr__(copy, "line", self.line + lines)
+        if self.description_lines:
+            moved = tuple([line + lines for line in self.description_lines])
+            object.__setattr__(copy, "description_lines", moved)
+        return copy
+
     def description_position(self, index: int) -> Position:
         """The position of the ``index``-th description word (the word's own if not known)."""
         if not self.description_lines:
@@ -108,6 +124,7 @@ class Word:
         return Position(file=self.file, line=line, column=column)
 
 
+_FIELDS = tuple(field.name for field in fields(Word))
 WORDS: TypeAdapter[list[Word]] = TypeAdapter(list[Word])
 """Validates a file's words in one call (``WORDS.validate_python(rows)``), from field dicts."""
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 import sys
+from bisect import bisect_right
 from collections.abc import Iterator
 from contextlib import nullcontext
 from dataclasses import dataclass, field, replace
@@ -75,6 +76,34 @@ _SHORT_FORMS = {
 
 
 @dataclass
+class Section:
+    """Where the entries of one block section (``words:`` one entry a line) are written."""
+
+    name: str
+    """The section read: 'primitives' or 'words'."""
+    column: int
+    """The column of its entries' names."""
+    lines: list[int]
+    """The line of each entry's name, in order."""
+    names: list[str | None]
+    """The name each entry declares (None: a key that declares none, as ``<<``)."""
+    end: int
+    """The first line after the section: the next top-level key's, or one past the last."""
+
+
+@dataclass
+class Outline:
+    """Where a file's entries are, so that an edit can be re-read entry by entry
+    (``kb.reread``); kept only when asked for, and only for a file read without a syntax error
+    whose every section is a block one."""
+
+    line_count: int
+    """Lines of the text (``text.split("\\n")``)."""
+    sections: list[Section]
+    """The block sections in the order read."""
+
+
+@dataclass
 class ParsedFile:
     """What one file gave: its words in order, the names it tried to declare, and its problems."""
 
@@ -83,6 +112,8 @@ class ParsedFile:
     declared: dict[str, WordKind] = field(default_factory=dict)
     """Every name the file declares, including those whose entry had an error."""
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    outline: Outline | None = None
+    """Where its entries are (``parse_text(..., outline=True)``), None if not kept."""
 
 
 def parse_file(
@@ -147,8 +178,11 @@ def _diagnostic(file: str, problem: Problem) -> Diagnostic:
     )
 
 
-def parse_text(text: str, shown_as: str, phases: Phases | None = None) -> ParsedFile:
-    """Parse the text of one lexicon file.
+def parse_text(
+    text: str, shown_as: str, phases: Phases | None = None, *, outline: bool = False
+) -> ParsedFile:
+    """Parse the text of one lexicon file; ``outline`` True keeps where its entries are, for
+    ``kb.reread.reparse`` to re-read only the entries an edit touches.
 
     >>> text = "primitives: {GRASP: grasp, STOP: stop}\\nwords: {KEEP: GRASP and STOP}"
     >>> parsed = parse_text(text, "x.yaml")
@@ -157,20 +191,23 @@ def parse_text(text: str, shown_as: str, phases: Phases | None = None) -> Parsed
     >>> parsed.diagnostics
     []
     """
-    parsed = _Walker(shown_as).walk(text, phases or Phases())
+    walker = Walker(shown_as)
+    parsed = walker.walk(text, phases or Phases(), outline)
     parsed.diagnostics.extend(_hidden_breaks(text, shown_as))
+    if walker.sections is not None and "\r" not in text and not HIDDEN_BREAK.search(text):
+        parsed.outline = Outline(walker.line_count, walker.sections)
     return parsed
 
 
-_HIDDEN_BREAK = re.compile("[\u2028\u2029\x85]")
+HIDDEN_BREAK = re.compile("[\u2028\u2029\x85]")
 """Characters the YAML reader takes for a line break, most editors and tools (grep, diffs) for
 a character of the line."""
 
 
 def _hidden_breaks(text: str, shown_as: str) -> Iterator[Diagnostic]:
-    """W104 at every character of ``_HIDDEN_BREAK`` (none in almost every file: one search)."""
+    """W104 at every character of ``HIDDEN_BREAK`` (none in almost every file: one search)."""
     line, counted = 1, 0  # the line of offset ``counted``, carried from match to match
-    for match in _HIDDEN_BREAK.finditer(text):
+    for match in HIDDEN_BREAK.finditer(text):
         line += text.count("\n", counted, match.start())
         counted = match.start()
         line_start = text.rfind("\n", 0, counted) + 1
@@ -183,7 +220,7 @@ def _hidden_breaks(text: str, shown_as: str) -> Iterator[Diagnostic]:
         )
 
 
-class _Walker(DescriptionReader):
+class Walker(DescriptionReader):
     """Walks the node tree of one file, collecting words and diagnostics."""
 
     def __init__(self, shown_as: str) -> None:
@@ -191,6 +228,9 @@ class _Walker(DescriptionReader):
         self.parsed = ParsedFile(Source(path=shown_as))
         self.rows: list[dict[str, object]] = []
         """The fields of each word read, validated into ``Word`` models at the end in one call."""
+        self.sections: list[Section] | None = None
+        """Where the entries of each section are, while an outline is being kept."""
+        self.line_count = 0
 
     # -- positions and diagnostics -------------------------------------------------------------
 
@@ -215,10 +255,12 @@ class _Walker(DescriptionReader):
 
     # -- the file ------------------------------------------------------------------------------
 
-    def walk(self, text: str, phases: Phases) -> ParsedFile:
+    def walk(self, text: str, phases: Phases, outline: bool = False) -> ParsedFile:
         with phases("parse"):
             parsed = parse_lines(text)
         self.problems(parsed.problems)
+        if outline and not any(problem.kind is Kind.SYNTAX for problem in parsed.problems):
+            self.sections, self.line_count = [], text.count("\n") + 1
         for line in parsed.skipped.values():  # a name on a line left out is still declared
             key = line.split(":", 1)[0].strip()
             if NAME_RE.fullmatch(key):
@@ -280,8 +322,11 @@ class _Walker(DescriptionReader):
         name = self.optional_text(given.get("name"), "name")
         about = self.optional_text(given.get("description"), "description")
         self.parsed.source = Source(path=self.file, name=name, description=about)
+        top_lines = [key.line for key, _ in root.items]
         root.items = []  # the walker owns the tree: each entry is let go once it is read
         for section, node in sorted(sections, key=lambda item: (item[1].line, item[1].column)):
+            if self.sections is not None:
+                self.outline(section, node, top_lines)
             entries = self.section_entries(node, section)
             if isinstance(node, Mapping):
                 node.items = []
@@ -297,6 +342,19 @@ class _Walker(DescriptionReader):
                 "add words under primitives: or words:, or delete the file",
             )
         return self.parsed
+
+    def outline(self, section: str, node: Node, top_lines: list[int]) -> None:
+        """Keep where the section's entries are; a section in flow style (``{...}``) keeps none."""
+        if not isinstance(node, Mapping):
+            return  # no entries: nothing declared
+        if node.flow or not node.items:
+            self.sections = None
+            return
+        assert self.sections is not None
+        following = bisect_right(top_lines, node.line)
+        end = top_lines[following] if following < len(top_lines) else self.line_count + 1
+        lines = [key.line for key, _ in node.items]
+        self.sections.append(Section(section, node.column, lines, declared_names(node), end))
 
     def top_level(self, root: Mapping) -> tuple[dict[str, Node], list[tuple[str, Node]]]:
         """The ``name:`` and ``description:`` values, and the sections to read.
@@ -472,6 +530,14 @@ class _Walker(DescriptionReader):
                     "description_columns": columns,
                 }
             )
+
+
+def declared_names(section: Mapping) -> list[str | None]:
+    """The name each entry of a section declares (None for a key that declares none)."""
+    return [
+        key.value if isinstance(key, Scalar) and key.value != "<<" else None
+        for key, _ in section.items
+    ]
 
 
 def _is_fragment(node: Mapping, problem: Problem) -> bool:

@@ -2,8 +2,9 @@
 
 A file's lexicon is every ``*.yaml``/``*.yml`` file of its directory (``kb.load.lexicon_files``),
 with the editor's open buffers in place of what is on disk. Each file is parsed again only when
-its text (or, on disk, its size and time) changed; the lexicon-wide checks then run over all of
-them (``kb.load.check_parsed``). Each file's last parse without errors is kept: while a file is
+its text (or, on disk, its size and time) changed, and then only the entries whose lines
+changed (``kb.reread``); the lexicon-wide checks then run over all of them
+(``kb.load.check_parsed``). Each file's last parse without errors is kept: while a file is
 half-typed, the words it lost are still served from it (definitions, hovers, completion).
 """
 
@@ -27,6 +28,7 @@ from kb.knowledge import KnowledgeBase
 from kb.load import LEXICON_SUFFIXES, Reading, check_parsed, lexicon_files
 from kb.model import Lexicon, Word
 from kb.performance import paused_gc
+from kb.reread import reparse
 from kb.source import MAX_FILE_BYTES, ParsedFile, parse_file, parse_text
 from sim.names import MOTOR_PROGRAM_NAMES
 
@@ -174,7 +176,7 @@ class LiveLexicon:
         if buffer is not None:
             if known is not None and known.stamp == buffer:
                 return known
-            return FileParse(file, buffer, parse_text(buffer, file), Text(buffer, codec))
+            return FileParse(file, buffer, _read(known, buffer, file), Text(buffer, codec))
         path = Path(file)
         try:
             status = path.stat()
@@ -191,7 +193,7 @@ class LiveLexicon:
             text = None
         if text is None:  # kb says why: unreadable, too large, not UTF-8
             return FileParse(file, stamp, parse_file(path, file), None)
-        return FileParse(file, stamp, parse_text(text, file), Text(text, codec))
+        return FileParse(file, stamp, _read(known, text, file), Text(text, codec))
 
     # -- what the features ask -----------------------------------------------------------------
 
@@ -259,6 +261,14 @@ class LiveLexicon:
                     if at is not None:
                         yield Occurrence(file, *at, definition=False)
                         after = (at[0], at[1] + len(name))
+
+
+def _read(known: FileParse | None, text: str, file: str) -> ParsedFile:
+    """The parse of ``text``: only the entries that changed read again when the last parse of
+    the file came from a text (``kb.reread``), as one an editor types is."""
+    if known is not None and known.text is not None:
+        return reparse(known.parsed, known.text.source, text)
+    return parse_text(text, file, outline=True)
 
 
 class Lexicons:
