@@ -2,6 +2,7 @@
 
     python benchmarks/bench_kb.py                    # 10k, 30k, 100k words
     python benchmarks/bench_kb.py --sizes 100000 --errors 1000
+    python benchmarks/bench_kb.py --huge 60         # kb validate on 60 MB lexicons (issue 26)
 
 Each lexicon has a tenth of its words as primitives and the rest spread over ``--depth``
 levels; a word at level k names one word of level k - 1 and 1-4 more, mostly primitives
@@ -16,6 +17,13 @@ of ``kb validate`` and ``kb expand X60`` on it.
 
 Targets: at 100k words validate <= 3x the compose floor (issue 14) and peak memory <= 30x the
 file (issue 9); levels + expansions < 5 s, 1,000 errors reported < 10 s (issue 2).
+
+``--huge MB`` instead writes lexicons of about MB megabytes in the shapes a hostile or careless
+user makes (``HUGE_SHAPES``: millions of short words, one description of millions of words,
+200,000 undefined words, a cycle through every word, everything on one line) and runs the whole
+``kb validate`` process on each under ``/usr/bin/time -v``: its wall time, its peak memory beside
+the file's size, its exit code and its summary line. Target (issue 26): each done in <= 60 s with
+memory a small multiple of the file.
 """
 
 from __future__ import annotations
@@ -33,6 +41,7 @@ from pathlib import Path
 import yaml
 
 import kb
+from kb.source import MAX_WORDS
 from sim.names import MOTOR_PROGRAM_NAMES
 
 _PEAK = """
@@ -205,6 +214,81 @@ def doubling(path: Path, levels: int = 60) -> None:
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
+def _short_name(index: int) -> str:
+    """A distinct short word name for each index (A, B, ..., Z, AA, BA, ...): no '_' in it."""
+    letters = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+    digits = letters + "0123456789"
+    name = letters[index % 26]
+    index //= 26
+    while index:
+        name += digits[index % 36]
+        index //= 36
+    return name
+
+
+HUGE_SHAPES = ("short words", "one line", "one long description", "200k undefined", "one cycle")
+
+
+def huge(shape: str, megabytes: float) -> str:
+    """A lexicon of about ``megabytes`` MB in one of ``HUGE_SHAPES``."""
+    size = int(megabytes * 2**20)
+    head = "primitives:\n  P_: grasp\nwords:\n"
+    if shape == "short words":  # ~12 bytes a word: 5.2 million in 60 MB
+        return head + "".join(f"  {_short_name(i)}: P_\n" for i in range(size // 12))
+    if shape == "one long description":
+        return head + "  W_: P_" + " and P_" * ((size - 20) // 7) + "\n"
+    # the next two: as many words as kb reads (MAX_WORDS), descriptions as long as fills the size
+    count = min(MAX_WORDS, size // 20)
+    padding = "".join(f" and P{i}_" for i in range(max((size // count - 20) // 8, 0)))
+    head = head.replace(
+        "  P_: grasp\n", "  P_: grasp\n" + "".join(f"  P{i}_: grasp\n" for i in range(9))
+    )
+    if shape == "200k undefined":  # one word in five names a word no one defines
+        return head + "".join(
+            f"  {_short_name(i)}: {'U' if i % 5 == 0 else 'P'}_{padding}\n" for i in range(count)
+        )
+    if shape == "one cycle":  # every word described by the next, the last by the first
+        return head + "".join(
+            f"  {_short_name(i)}: {_short_name((i + 1) % count)}{padding}\n" for i in range(count)
+        )
+    if shape == "one line":  # the short words in one flow mapping on one line
+        entries = ", ".join(f"{_short_name(i)}: P_" for i in range(size // 11))
+        return f"primitives: {{P_: grasp}}\nwords: {{{entries}}}\n"
+    raise ValueError(shape)
+
+
+def huge_run(path: Path) -> tuple[float, float, int, int, str]:
+    """Wall and CPU seconds, peak memory (bytes), exit code and last line of
+    ``kb validate PATH`` run in a fresh process under ``/usr/bin/time -v``."""
+    command = [sys.executable, "-c", "from groundwork.cli import main; main()", "validate"]
+    run = subprocess.run(
+        ["/usr/bin/time", "-v", *command, str(path)], capture_output=True, text=True, check=False
+    )
+    timed = dict(line.strip().rsplit(": ", 1) for line in run.stderr.splitlines() if ": " in line)
+    minutes, seconds = timed["Elapsed (wall clock) time (h:mm:ss or m:ss)"].rsplit(":", 1)
+    wall = float(seconds) + 60 * float(minutes.split(":")[-1])
+    peak = int(timed["Maximum resident set size (kbytes)"]) * 1024
+    lines = [line for line in (run.stdout + run.stderr).splitlines() if line[:1] not in "\t "]
+    said = next((line for line in reversed(lines) if "word" in line), "")
+    cpu = float(timed["User time (seconds)"]) + float(timed["System time (seconds)"])
+    return wall, cpu, peak, int(timed["Exit status"]), said
+
+
+def huge_lexicons(megabytes: float, directory: Path) -> None:
+    print(f"kb validate on lexicons of about {megabytes:g} MB (whole process, /usr/bin/time -v)")
+    for shape in HUGE_SHAPES:
+        path = directory / f"{shape.replace(' ', '-')}.yaml"
+        path.write_text(huge(shape, megabytes), encoding="utf-8")
+        size = path.stat().st_size
+        wall, cpu, peak, code, said = huge_run(path)
+        verdict = "ok" if wall <= 60 else "OVER"
+        print(
+            f"  {shape:<22} {_mb(size)}  {wall:6.1f} s (CPU {cpu:5.1f} s)  peak {_mb(peak)} "
+            f"({peak / size:5.1f}x the file)  exit {code}  {verdict}\n    {said[:150]}"
+        )
+        path.unlink()
+
+
 def _mb(size: float) -> str:
     return f"{size / 2**20:7.1f} MB"
 
@@ -220,7 +304,14 @@ def main() -> None:
     parser.add_argument(
         "--repeat", type=int, default=3, help="Runs of the floor and of validate (best taken)."
     )
+    parser.add_argument(
+        "--huge", type=float, metavar="MB", help="Only the hostile lexicons of about MB MB."
+    )
     args = parser.parse_args()
+    if args.huge:
+        with tempfile.TemporaryDirectory() as tmp:
+            huge_lexicons(args.huge, Path(tmp))
+        return
     with tempfile.TemporaryDirectory() as tmp:
         for size in args.sizes:
             primitives, descriptions = generate(size, args.depth, args.seed)

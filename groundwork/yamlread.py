@@ -29,6 +29,7 @@ The API, smallest first::
 from __future__ import annotations
 
 import re
+import sys
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
@@ -58,6 +59,8 @@ class Kind(StrEnum):
     ENCODING = "encoding"
     FEATURE = "feature"
     """A tag, an anchor, an alias or too deep a nesting."""
+    LIMIT = "limit"
+    """A mapping or list of more items than the reader was told to take."""
     DUPLICATE = "duplicate"
     UNKNOWN_KEY = "unknown-key"
     TYPE = "type"
@@ -175,13 +178,19 @@ class Parsed:
     """Line number -> the text of a line a syntax error made the reader leave out."""
 
 
-def parse(text: str, *, max_depth: int = MAX_DEPTH) -> tuple[Node | None, list[Problem]]:
-    """The root node of one YAML document (None if empty or unreadable) and every problem."""
-    parsed = parse_lines(text, max_depth=max_depth)
+def parse(
+    text: str, *, max_depth: int = MAX_DEPTH, max_items: int = sys.maxsize
+) -> tuple[Node | None, list[Problem]]:
+    """The root node of one YAML document (None if empty or unreadable) and every problem.
+
+    A mapping or list of more than ``max_items`` items stops the reading (a LIMIT problem,
+    no root): what a huge file would build is never built.
+    """
+    parsed = parse_lines(text, max_depth=max_depth, max_items=max_items)
     return parsed.root, parsed.problems
 
 
-def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
+def parse_lines(text: str, *, max_depth: int = MAX_DEPTH, max_items: int = sys.maxsize) -> Parsed:
     """``parse``, also saying which lines a syntax error made it repair or leave out.
 
     After a syntax error the mistaken line is repaired (a ``:`` added after a key that lacks
@@ -200,7 +209,7 @@ def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
     while True:
         problems: list[Problem] = []
         try:
-            root = _compose(yaml.CSafeLoader(text), problems, max_depth)
+            root = _compose(yaml.CSafeLoader(text), problems, max_depth, max_items)
             return Parsed(root, syntax + problems, skipped)
         except yaml.MarkedYAMLError as error:
             if lines is None:
@@ -233,7 +242,9 @@ def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
         text = "\n".join(lines)
 
 
-def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) -> Node | None:
+def _compose(
+    loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int, max_items: int
+) -> Node | None:
     """Nodes from libyaml's events, iteratively; tags, anchors, aliases and depth checked.
 
     The hot loop of every big lexicon: the open collection's item list, whether it is a list
@@ -310,13 +321,19 @@ def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) 
             continue
         if current is None:
             root = node
-        elif in_list:
+            continue
+        if in_list:
             items.append(node)
         elif key is None:
             key = node
+            continue
         else:
             items.append((key, node))
             key = None
+        if len(items) > max_items:
+            message = f"more than {max_items:,} items in one {shape(current)[2:]}"
+            problems.append(Problem(Kind.LIMIT, current.line, current.column, message))
+            return None
 
 
 def _feature(event: yaml.NodeEvent, problems: list[Problem]) -> None:

@@ -14,7 +14,7 @@ from itertools import chain, pairwise
 from typing import TYPE_CHECKING
 
 from groundwork.listing import abridged
-from groundwork.suggest import closest, closest_many
+from groundwork.suggest import closest_many
 from kb.diagnostics import Diagnostic, Note
 from kb.model import Position, Word, WordKind
 
@@ -114,28 +114,82 @@ def undefined_words(draft: Draft) -> Iterator[Diagnostic]:
 
 
 def cycles(draft: Draft) -> Iterator[Diagnostic]:
-    """E008: one diagnostic per group of words that define each other (and per self-reference)."""
+    """E008: one diagnostic per group of words that define each other (and per self-reference).
+
+    On plain dictionaries (Tarjan's algorithm, a breadth-first search for the path), not the
+    graph: a cycle through a million words is found in seconds.
+    """
     if draft.dictionary or draft.generations is not None:
         return
-    import networkx as nx
-
+    reading = _reading(draft)
     order = {word.name: i for i, word in enumerate(draft.words)}
     groups = [
         sorted(component, key=order.__getitem__)
-        for component in nx.strongly_connected_components(draft.graph)
-        if len(component) > 1 or draft.graph.has_edge(*(next(iter(component)),) * 2)
+        for component in _strongly_connected(reading)
+        if len(component) > 1 or component[0] in reading[component[0]]
     ]
     for members in sorted(groups, key=lambda group: order[group[0]]):
-        yield _cycle_diagnostic(draft, members)
+        yield _cycle_diagnostic(draft, reading, members)
 
 
-def _cycle_diagnostic(draft: Draft, members: list[str]) -> Diagnostic:
+def _reading(draft: Draft) -> dict[str, dict[str, None]]:
+    """Each word's declared description words, in reading order (both definitions' of a word
+    defined twice): the graph's edges reversed, "KEEP -> HOLD" when HOLD describes KEEP."""
+    reading: dict[str, dict[str, None]] = {}
+    for word in draft.words:
+        uses = reading.setdefault(word.name, {})
+        for used in word.description:
+            if used in draft.declared:
+                uses[used] = None
+    return reading
+
+
+def _strongly_connected(edges: dict[str, dict[str, None]]) -> Iterator[list[str]]:
+    """The strongly connected components of a graph (Tarjan's algorithm, without recursion)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on_stack: set[str] = set()
+    for root in edges:
+        if root in index:
+            continue
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on_stack.add(root)
+        work = [(root, iter(edges[root]))]
+        while work:
+            node, successors = work[-1]
+            for successor in successors:
+                if successor not in index:
+                    index[successor] = low[successor] = len(index)
+                    stack.append(successor)
+                    on_stack.add(successor)
+                    work.append((successor, iter(edges.get(successor, ()))))
+                    break
+                if successor in on_stack:
+                    low[node] = min(low[node], index[successor])
+            else:
+                work.pop()
+                if work:
+                    parent = work[-1][0]
+                    low[parent] = min(low[parent], low[node])
+                if low[node] == index[node]:
+                    component = []
+                    while True:
+                        member = stack.pop()
+                        on_stack.discard(member)
+                        component.append(member)
+                        if member == node:
+                            break
+                    yield component
+
+
+def _cycle_diagnostic(
+    draft: Draft, reading: dict[str, dict[str, None]], members: list[str]
+) -> Diagnostic:
     """A cycle through the group's first-declared word, printed in reading order."""
     start = members[0]
-    # Reading order follows descriptions: "KEEP -> HOLD" means HOLD is in KEEP's description,
-    # which is the graph edge HOLD -> KEEP; walk the reversed subgraph from the first word.
-    reading = draft.graph.subgraph(members).reverse(copy=False)
-    path = _cycle_from(reading, start)
+    path = _cycle_from(reading, set(members), start)
     notes = []
     for user, used in pairwise(path):
         word = draft.first[user]
@@ -165,24 +219,49 @@ def _cycle_diagnostic(draft: Draft, members: list[str]) -> Diagnostic:
     )
 
 
-def _cycle_from(reading: nx.DiGraph, start: str) -> list[str]:
-    """The shortest cycle through ``start`` in a strongly connected graph."""
-    import networkx as nx
-
-    best: list[str] | None = None
-    for successor in reading.successors(start):
-        if successor == start:
-            return [start, start]
-        back = nx.shortest_path(reading, successor, start)
-        if best is None or len(back) + 1 < len(best):
-            best = [start, *back]
-    assert best is not None, "a strongly connected group has a cycle through each member"
-    return best
+def _cycle_from(reading: dict[str, dict[str, None]], members: set[str], start: str) -> list[str]:
+    """The shortest cycle through ``start`` in a strongly connected group of ``reading``:
+    ``start``, then at each step the first word of the description that is one step nearer.
+    """
+    if start in reading[start]:
+        return [start, start]
+    users: dict[str, list[str]] = {}
+    for user in members:
+        for used in reading[user]:
+            if used in members:
+                users.setdefault(used, []).append(user)
+    distance = {start: 0}  # steps from each member to ``start`` in reading order
+    frontier = [start]
+    while frontier:
+        following = []
+        for node in frontier:
+            for user in users.get(node, ()):
+                if user not in distance:
+                    distance[user] = distance[node] + 1
+                    following.append(user)
+        frontier = following
+    path = [start]
+    node = min((used for used in reading[start] if used in members), key=distance.__getitem__)
+    while node != start:
+        path.append(node)
+        node = next(used for used in reading[node] if distance.get(used) == distance[node] - 1)
+    path.append(start)
+    return path
 
 
 def motor_programs(draft: Draft) -> Iterator[Diagnostic]:
     """E009 and E016: a primitive's motor program is unknown to the robot, or not given yet."""
     known = sorted(draft.motors) if draft.motors is not None else []
+    guesses: dict[str, str | None] = {}  # one search for each unknown name, however often used
+    if draft.motors is not None:
+        unknown = list(
+            dict.fromkeys(
+                word.motor
+                for word in draft.words
+                if word.is_primitive and word.motor is not None and word.motor not in draft.motors
+            )
+        )
+        guesses = dict(zip(unknown, closest_many(unknown, known), strict=True))
     for word in draft.words:
         if not word.is_primitive:
             continue
@@ -195,8 +274,8 @@ def motor_programs(draft: Draft) -> Iterator[Diagnostic]:
                     hint="give the motor program that grounds it (e.g. GRASP: grasp), "
                     "or validate with --no-motors",
                 )
-        elif draft.motors is not None and word.motor not in draft.motors:
-            guess = closest(word.motor, known)
+        elif word.motor in guesses:
+            guess = guesses[word.motor]
             hint = f"did you mean {guess!r}? " if guess else ""
             yield Diagnostic(
                 code="E009",

@@ -18,6 +18,7 @@ class DescriptionReader:
     ``file`` and ``report``."""
 
     file: str
+    max_words: int
 
     def report(self, code: str, node: Node | Position, message: str, hint: str = "") -> None:
         raise NotImplementedError
@@ -27,6 +28,15 @@ class DescriptionReader:
     ) -> tuple[tuple[str, ...], tuple[int, ...], tuple[int, ...]] | None:
         """The words of a description, their lines and their columns; None after saying why not."""
         owner = key_node.value
+        if isinstance(node, Scalar) and node.value.count(CONNECTIVE) >= self.max_words:
+            self.report(
+                "E014",
+                node,
+                f"the description of {owner} has more than the {self.max_words:,} words a "
+                "description may hold",
+                "describe it by fewer words, or raise the limit: kb validate --max-words N",
+            )
+            return None
         if (
             isinstance(node, Scalar)
             and node.line == node.end_line

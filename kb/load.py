@@ -15,7 +15,7 @@ from kb.errors import LexiconError, UsageError
 from kb.expansion import MAX_EXPANSION
 from kb.model import Lexicon, Position, WordKind
 from kb.performance import Phases, paused_gc
-from kb.source import MAX_FILE_BYTES, ParsedFile, parse_file, parse_text
+from kb.source import MAX_FILE_BYTES, MAX_WORDS, ParsedFile, parse_file, parse_text
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -122,18 +122,23 @@ def read(
     require_motors: bool = True,
     dictionary: bool = False,
     max_bytes: int = MAX_FILE_BYTES,
+    max_words: int = MAX_WORDS,
 ) -> Reading:
     """Parse and check lexicon files, finding every problem in one pass.
 
     ``motors`` are the motor programs the robot has (None accepts any); ``require_motors``
     False lets primitives leave their motor program out; ``dictionary`` True allows cycles
     (a real dictionary's words define each other); a file larger than ``max_bytes`` is refused
-    (E014) before it is read.
+    (E014) before it is read, one with a section or a description of more than ``max_words``
+    words as soon as it is found (E014).
     """
     files = lexicon_files(paths)
     phases = Phases()
     with paused_gc():
-        parsed = [parse_file(path, shown, phases, max_bytes=max_bytes) for path, shown in files]
+        parsed = [
+            parse_file(path, shown, phases, max_bytes=max_bytes, max_words=max_words)
+            for path, shown in files
+        ]
         return _check(parsed, motors, require_motors, dictionary, phases)
 
 

@@ -25,6 +25,7 @@ from kb.diagnostics import Diagnostic
 from kb.model import Position, Word, WordKind
 from kb.source import (
     HIDDEN_BREAK,
+    MAX_WORDS,
     Outline,
     ParsedFile,
     Section,
@@ -92,6 +93,8 @@ def _splice(previous: ParsedFile, before: str, after: str) -> ParsedFile | None:
     )
     if not sections[number].lines:
         del sections[number]  # a section left with no entries is empty (null) to YAML
+    elif len(sections[number].lines) > MAX_WORDS:
+        return None  # the whole file is refused
     declared: dict[str, WordKind] = {}
     for kept in sections:
         kind = _KINDS[kept.name]

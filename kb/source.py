@@ -49,6 +49,12 @@ PRIMITIVE_KEYS = keys(PrimitiveEntry)
 WORD_KEYS = keys(WordEntry)
 assert set(SECTIONS) <= set(TOP_KEYS)
 
+MAX_WORDS = 1_000_000
+"""The most entries of one section, or words of one description, a lexicon file may hold
+(``kb validate --max-words``): reading costs about 650 bytes of memory and 10 µs a word, so
+the file is refused (E014) when it holds more, before the rest of it is built.
+(benchmarks/bench_kb.py --huge 60)"""
+
 ROWS_PER_BATCH = 4096
 """Words validated into models in one call (few enough that their field dicts stay small)."""
 
@@ -63,6 +69,7 @@ CODE_OF_KIND = {
     Kind.UNKNOWN_KEY: "E003",
     Kind.DUPLICATE: "E007",
     Kind.FEATURE: "E017",
+    Kind.LIMIT: "E014",
     Kind.MISSING: "E012",
     Kind.VALUE: "E002",
 }
@@ -122,6 +129,7 @@ def parse_file(
     phases: Phases | None = None,
     *,
     max_bytes: int = MAX_FILE_BYTES,
+    max_words: int = MAX_WORDS,
 ) -> ParsedFile:
     """Parse one lexicon file (standard input when ``path`` is None); ``shown_as`` is the path
     printed in diagnostics."""
@@ -136,7 +144,7 @@ def parse_file(
         parsed = ParsedFile(Source(path=shown))
         parsed.diagnostics.extend(_diagnostic(shown, problem) for problem in problems)
         return parsed
-    return parse_text(text, shown, phases)
+    return parse_text(text, shown, phases, max_words=max_words)
 
 
 def _stdin(max_bytes: int) -> bytes:
@@ -179,10 +187,16 @@ def _diagnostic(file: str, problem: Problem) -> Diagnostic:
 
 
 def parse_text(
-    text: str, shown_as: str, phases: Phases | None = None, *, outline: bool = False
+    text: str,
+    shown_as: str,
+    phases: Phases | None = None,
+    *,
+    outline: bool = False,
+    max_words: int = MAX_WORDS,
 ) -> ParsedFile:
     """Parse the text of one lexicon file; ``outline`` True keeps where its entries are, for
-    ``kb.reread.reparse`` to re-read only the entries an edit touches.
+    ``kb.reread.reparse`` to re-read only the entries an edit touches; a section of more than
+    ``max_words`` entries stops the reading (E014), a description of more words is refused.
 
     >>> text = "primitives: {GRASP: grasp, STOP: stop}\\nwords: {KEEP: GRASP and STOP}"
     >>> parsed = parse_text(text, "x.yaml")
@@ -191,7 +205,7 @@ def parse_text(
     >>> parsed.diagnostics
     []
     """
-    walker = Walker(shown_as)
+    walker = Walker(shown_as, max_words)
     parsed = walker.walk(text, phases or Phases(), outline)
     parsed.diagnostics.extend(_hidden_breaks(text, shown_as))
     if walker.sections is not None and "\r" not in text and not HIDDEN_BREAK.search(text):
@@ -223,8 +237,9 @@ def _hidden_breaks(text: str, shown_as: str) -> Iterator[Diagnostic]:
 class Walker(DescriptionReader):
     """Walks the node tree of one file, collecting words and diagnostics."""
 
-    def __init__(self, shown_as: str) -> None:
+    def __init__(self, shown_as: str, max_words: int = MAX_WORDS) -> None:
         self.file = shown_as
+        self.max_words = max_words
         self.parsed = ParsedFile(Source(path=shown_as))
         self.rows: list[dict[str, object]] = []
         """The fields of each word read, validated into ``Word`` models at the end in one call."""
@@ -251,13 +266,22 @@ class Walker(DescriptionReader):
         )
 
     def problems(self, problems: list[Problem]) -> None:
-        self.parsed.diagnostics.extend(_diagnostic(self.file, problem) for problem in problems)
+        for problem in problems:
+            if problem.kind is Kind.LIMIT:
+                problem = replace(
+                    problem,
+                    message="cannot read the file: a section or a description of it holds "
+                    f"more than the {self.max_words:,} words kb reads in one",
+                    hint="split it into files (a directory of them is one lexicon), or raise "
+                    "the limit: kb validate --max-words N",
+                )
+            self.parsed.diagnostics.append(_diagnostic(self.file, problem))
 
     # -- the file ------------------------------------------------------------------------------
 
     def walk(self, text: str, phases: Phases, outline: bool = False) -> ParsedFile:
         with phases("parse"):
-            parsed = parse_lines(text)
+            parsed = parse_lines(text, max_items=self.max_words)
         self.problems(parsed.problems)
         if outline and not any(problem.kind is Kind.SYNTAX for problem in parsed.problems):
             self.sections, self.line_count = [], text.count("\n") + 1

@@ -14,6 +14,7 @@ from kb.errors import UsageError
 from kb.expansion import MAX_EXPANSION
 from kb.formats import github_annotation, to_sarif
 from kb.load import load, read
+from kb.source import MAX_WORDS
 from kb.starter import write_starter
 from sim.names import MOTOR_PROGRAM_NAMES
 
@@ -70,6 +71,13 @@ def _load(paths: tuple[Path, ...], no_motors: bool) -> KnowledgeBase:
     multiple=True,
     help="Validate this object catalogue (repeatable); alone, only the catalogues.",
 )
+@click.option(
+    "--max-words",
+    type=click.IntRange(min=1),
+    default=MAX_WORDS,
+    show_default=True,
+    help="The most words a section or a description of one file may hold.",
+)
 def validate(
     paths: tuple[Path, ...],
     output_format: str,
@@ -79,6 +87,7 @@ def validate(
     list_codes: bool,
     timings: bool,
     objects: tuple[Path, ...],
+    max_words: int,
 ) -> None:
     """Find every problem in a lexicon (files or directories of *.yaml; - for standard input).
 
@@ -106,6 +115,7 @@ def validate(
         motors=None if no_motors else MOTOR_PROGRAM_NAMES,
         require_motors=not no_motors,
         dictionary=dictionary,
+        max_words=max_words,
     )
     report = reading.report
     if timings:

@@ -135,3 +135,31 @@ def test_deep_nesting_and_alias_bombs_are_diagnostics(write):
     )
     codes = {d.code for d in kb.validate([bomb]).errors}
     assert "E017" in codes
+
+
+@pytest.mark.parametrize(
+    ("text", "where"),
+    [
+        ("primitives: {P: grasp}\nwords:\n" + "".join(f"  W{i}: P\n" for i in range(6)), (3, 3)),
+        (
+            "primitives: {P: grasp}\nwords: {" + ", ".join(f"W{i}: P" for i in range(6)) + "}",
+            (2, 8),
+        ),
+        ("primitives: {P: grasp}\nwords:\n  W: [" + ", ".join(["P"] * 6) + "]\n", (3, 6)),
+        ("primitives: {P: grasp}\nwords:\n  W: " + " and ".join(["P"] * 6) + "\n", (3, 6)),
+    ],
+    ids=["section", "flow section", "list description", "description"],
+)
+def test_more_words_than_the_limit_is_one_diagnostic_naming_the_option(runner, write, text, where):
+    path = write(text)
+    result = runner.invoke(cli, ["validate", str(path), "--max-words", "5"])
+    assert result.exit_code == 1
+    assert f"{path}:{where[0]}:{where[1]}: E014" in result.output
+    assert "more than the 5 words" in result.output and "--max-words N" in result.output
+    assert runner.invoke(cli, ["validate", str(path), "--max-words", "6"]).exit_code == 0
+
+
+def test_a_section_over_the_limit_stops_the_reading_before_the_rest_is_built(write):
+    path = write("primitives: {P: grasp}\nwords:\n" + "".join(f"  W{i}: P\n" for i in range(50)))
+    parsed = kb.read([path], max_words=10).draft
+    assert parsed.words == () and list(parsed.declared) == []

@@ -125,3 +125,18 @@ def test_a_fifo_is_refused_without_blocking(tmp_path):
     os.mkfifo(fifo)
     with pytest.raises(InputError, match="not a regular file"):
         load_model(fifo, Scene)
+
+
+def test_a_collection_of_more_items_than_allowed_stops_the_reading_there():
+    root, problems = parse("a: 1\nb: [1, 2, 3]\n", max_items=2)
+    assert root is None
+    assert [(p.kind, p.line, p.column, p.message) for p in problems] == [
+        (Kind.LIMIT, 2, 4, "more than 2 items in one list")
+    ]
+    assert parse("a: 1\nb: [1, 2]\n", max_items=2)[1] == []
+
+
+def test_a_line_break_only_yaml_sees_before_a_syntax_error_is_counted_as_yaml_counts_it():
+    parsed = parse_lines("a: 1\u2028b: 2\nc d\ne: 3\n")
+    assert [(p.kind, p.line) for p in parsed.problems] == [(Kind.SYNTAX, 3)]
+    assert [key.value for key, _ in parsed.root.items] == ["a", "b", "c", "e"]
