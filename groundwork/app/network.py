@@ -317,10 +317,8 @@ def restart_text(restarts: dict[str, Any]) -> str:
         "Seeds by restarts taken: "
         + ", ".join(f"{k}: {n}" for k, n in restarts["restarts_per_seed"].items())
         + ". Stuck on the first attempts (the rate per attempt): "
-        + ", ".join(
-            f"{stage} {stuck['count']}/{stuck['trials']}"
-            for stage, stuck in restarts["first_attempt_stuck"].items()
-        )
+        + ", ".join(f"{stage} {stuck['count']}/{stuck['trials']}"
+                    for stage, stuck in restarts["first_attempt_stuck"].items())
         + "."
     )
 

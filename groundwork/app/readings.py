@@ -36,9 +36,8 @@ class ReadingRow:
         first = self.first_attempt.as_dict()
         return {
             **self.verdict.as_dict(),
-            "first_attempt": {
-                key: first[key] for key in ("claims", "all_three", "each_stage_learned_at_its_end")
-            },
+            "first_attempt": {key: first[key] for key in
+                              ("claims", "all_three", "each_stage_learned_at_its_end")},
             "restarts": self.restarted.as_dict(),
             "seconds": round(self.seconds, 3),
         }

@@ -21,7 +21,6 @@ MAX_SEEDS = 100_000
 MAX_WORKERS = 1024
 """The most worker processes one command starts."""
 
-
 class Seed(click.IntRange):
     """A seed: a whole number from 0 to 2**64 - 1."""
 
