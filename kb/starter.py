@@ -11,9 +11,7 @@ from kb.load import shipped_schema
 STARTER_NAME = "lexicon.yaml"
 SCHEMA_NAME = "lexicon.schema.json"
 
-STARTER = (
-    f"# yaml-language-server: $schema={SCHEMA_NAME}\n"
-    + """\
+STARTER = f"# yaml-language-server: $schema={SCHEMA_NAME}\n" + """\
 # A lexicon: the words a robot learns, each grounded in its motor programs.
 # Check it with `kb validate`; see its curriculum with `kb levels`, a word with `kb expand WORD`.
 # The first line names the JSON Schema written beside this file, so that editors with the YAML
@@ -45,7 +43,6 @@ words:
   # A word may use other defined words, at any depth (no cycles): TAKE is at level 2 (HG2).
   TAKE: [PULL, KEEP, SMILE]
 """
-)
 """The starter lexicon's text (``kb validate`` finds no problem in it)."""
 
 
