@@ -14,9 +14,10 @@ machine inflate less than the wall time.
 
 Cases: the lexicon in one file; the same words over 10 files, an edit in one of them (the
 others are not parsed again); a burst of 5 keystrokes 20 ms apart (latency from the last).
-Last, the floor: kb's own parse and checks of the one-file lexicon in the benchmark's process,
-what any server built on kb pays for a change. Target (issue 22): published within 300 ms of
-a change on a 10,000-word lexicon.
+Last, kb's own full parse and checks of the one-file lexicon in the benchmark's process: what
+a change would cost if the file were read whole (the server reads again only the entries an
+edit touched, ``kb.reread``). Target (issue 22): published within 300 ms of a change on a
+10,000-word lexicon.
 """
 
 from __future__ import annotations
@@ -162,8 +163,8 @@ async def measure(
 
 
 def kb_floor(path: Path, repeats: int = 10) -> tuple[float, float]:
-    """Median wall and CPU time of kb's own parse and checks of ``path`` in this process:
-    what the server cannot do without on a change (the floor under its figures)."""
+    """Median wall and CPU time of kb's own full parse and checks of ``path`` in this process:
+    what a change would cost the server if it read the whole file again."""
     text = path.read_text()
     walls, cpus = [], []
     for _ in range(repeats):
@@ -224,7 +225,7 @@ async def main(words: int, count: int, seed: int) -> None:
         await bench.stop()
         wall, cpu = kb_floor(one / "lexicon.yaml")
         print(
-            f"{'floor: kb parse + checks, one file':<34} {10:>5} {1000 * wall:>7.0f}"
+            f"{'kb full read + checks, one file':<34} {10:>5} {1000 * wall:>7.0f}"
             f" {'':>6} {'':>6} {1000 * cpu:>8.0f}"
         )
     print(f"target: every edit's diagnostics within {1000 * TARGET_SECONDS:.0f} ms (wall)")

@@ -38,8 +38,8 @@ class Cursor:
 
 DEBOUNCE_SECONDS = 0.03
 """How long the server waits after a change for the next one before checking the lexicon:
-keystrokes closer together than this are checked once (a check of a 10,000-word file costs
-0.15-0.2 s of CPU, benchmarks/bench_lsp.py, so checking each would only queue them)."""
+keystrokes closer together than this are checked once (a check after an edit of a
+10,000-word file costs about 0.02 s of CPU, a first check 0.15 s, benchmarks/bench_lsp.py)."""
 
 
 def _version() -> str:
