@@ -220,33 +220,26 @@ def _cycle_diagnostic(
 
 
 def _cycle_from(reading: dict[str, dict[str, None]], members: set[str], start: str) -> list[str]:
-    """The shortest cycle through ``start`` in a strongly connected group of ``reading``:
-    ``start``, then at each step the first word of the description that is one step nearer.
-    """
-    if start in reading[start]:
-        return [start, start]
-    users: dict[str, list[str]] = {}
-    for user in members:
-        for used in reading[user]:
-            if used in members:
-                users.setdefault(used, []).append(user)
-    distance = {start: 0}  # steps from each member to ``start`` in reading order
+    """The shortest cycle through ``start`` in a strongly connected group of ``reading``: a
+    breadth-first search from ``start`` in reading order, which ends where it first comes back
+    (the first such path in the descriptions' order)."""
+    parent = {start: start}
     frontier = [start]
     while frontier:
         following = []
         for node in frontier:
-            for user in users.get(node, ()):
-                if user not in distance:
-                    distance[user] = distance[node] + 1
-                    following.append(user)
+            for used in reading[node]:
+                if used == start:
+                    back = []  # the path found, from its end
+                    while node != start:
+                        back.append(node)
+                        node = parent[node]
+                    return [start, *reversed(back), start]
+                if used in members and used not in parent:
+                    parent[used] = node
+                    following.append(used)
         frontier = following
-    path = [start]
-    node = min((used for used in reading[start] if used in members), key=distance.__getitem__)
-    while node != start:
-        path.append(node)
-        node = next(used for used in reading[node] if distance.get(used) == distance[node] - 1)
-    path.append(start)
-    return path
+    raise AssertionError("a strongly connected group has a cycle through each member")
 
 
 def motor_programs(draft: Draft) -> Iterator[Diagnostic]:

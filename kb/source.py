@@ -140,6 +140,7 @@ def parse_file(
     except InputError as error:
         return _unreadable(shown, error.problem)
     text, problems = decode(data)
+    del data  # not held while the text is parsed: the file's size less at the peak
     if text is None:
         parsed = ParsedFile(Source(path=shown))
         parsed.diagnostics.extend(_diagnostic(shown, problem) for problem in problems)
