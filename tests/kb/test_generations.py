@@ -1,10 +1,13 @@
 """The levels' one-pass fast path and Kahn's algorithm agree on every lexicon, typos included."""
 
+import itertools
 import random
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from kb.checks import _kahn, generations
+from kb.checks import _cycle_from, _kahn, _strongly_connected, generations
 from kb.model import Word, WordKind
 
 
@@ -37,3 +40,35 @@ def normal(found: list[list[str]] | None) -> list[list[str]] | None:
 def test_fast_path_and_kahn_give_the_same_levels(seed):
     words, declared = lexicon(seed)
     assert normal(generations(words, declared)) == normal(_kahn(words, declared))
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(
+    st.integers(min_value=1, max_value=14).flatmap(
+        lambda n: st.lists(
+            st.lists(st.integers(min_value=0, max_value=n - 1), max_size=4), min_size=n, max_size=n
+        )
+    )
+)
+def test_cycles_are_networkx_strongly_connected_components_each_with_a_shortest_cycle(uses):
+    """E008 finds its groups without networkx: the same groups, and a shortest cycle in each."""
+    import networkx as nx
+
+    reading = {f"W{i}": dict.fromkeys(f"W{j}" for j in used) for i, used in enumerate(uses)}
+    graph = nx.DiGraph([(user, used) for user, useds in reading.items() for used in useds])
+    graph.add_nodes_from(reading)
+    found = sorted(sorted(group) for group in _strongly_connected(reading))
+    assert found == sorted(sorted(group) for group in nx.strongly_connected_components(graph))
+    for group in found:
+        start = group[0]
+        if len(group) == 1 and start not in reading[start]:
+            continue
+        path = _cycle_from(reading, set(group), start)
+        assert path[0] == path[-1] == start
+        assert all(used in reading[user] for user, used in itertools.pairwise(path))
+        shortest = min(
+            len(nx.shortest_path(graph, successor, start))
+            for successor in reading[start]
+            if successor in group
+        )
+        assert len(path) == shortest + 1
