@@ -19,10 +19,11 @@ Targets: at 100k words validate <= 3x the compose floor (issue 14) and peak memo
 file (issue 9); levels + expansions < 5 s, 1,000 errors reported < 10 s (issue 2).
 
 ``--huge MB`` instead writes lexicons of about MB megabytes in the shapes a hostile or careless
-user makes (``HUGE_SHAPES``: millions of short words, one description of millions of words,
-200,000 undefined words, a cycle through every word, everything on one line) and runs the whole
-``kb validate`` process on each under ``/usr/bin/time -v``: its wall time, its peak memory beside
-the file's size, its exit code and its summary line. Target (issue 26): each done in <= 60 s with
+user makes (``HUGE_SHAPES``: millions of short words, the same on one line, one description of
+millions of words, 200,000 undefined words, a cycle through every word, and the most short
+words kb reads, ``kb.source.MAX_WORDS``, at any size) and runs the whole ``kb validate``
+process on each under ``/usr/bin/time -v``: its wall and CPU time, its peak memory beside the
+file's size, its exit code and its summary line. Target (issue 26): each done in <= 60 s with
 memory a small multiple of the file.
 """
 
@@ -226,7 +227,14 @@ def _short_name(index: int) -> str:
     return name
 
 
-HUGE_SHAPES = ("short words", "one line", "one long description", "200k undefined", "one cycle")
+HUGE_SHAPES = (
+    "short words",
+    "one line",
+    "one long description",
+    "200k undefined",
+    "one cycle",
+    "as many short words as kb reads",
+)
 
 
 def huge(shape: str, megabytes: float) -> str:
@@ -251,6 +259,8 @@ def huge(shape: str, megabytes: float) -> str:
         return head + "".join(
             f"  {_short_name(i)}: {_short_name((i + 1) % count)}{padding}\n" for i in range(count)
         )
+    if shape == "as many short words as kb reads":  # MAX_WORDS of them, whatever the size
+        return head + "".join(f"  {_short_name(i)}: P_\n" for i in range(MAX_WORDS))
     if shape == "one line":  # the short words in one flow mapping on one line
         entries = ", ".join(f"{_short_name(i)}: P_" for i in range(size // 11))
         return f"primitives: {{P_: grasp}}\nwords: {{{entries}}}\n"
@@ -283,7 +293,7 @@ def huge_lexicons(megabytes: float, directory: Path) -> None:
         wall, cpu, peak, code, said = huge_run(path)
         verdict = "ok" if wall <= 60 else "OVER"
         print(
-            f"  {shape:<22} {_mb(size)}  {wall:6.1f} s (CPU {cpu:5.1f} s)  peak {_mb(peak)} "
+            f"  {shape:<32} {_mb(size)}  {wall:6.1f} s (CPU {cpu:5.1f} s)  peak {_mb(peak)} "
             f"({peak / size:5.1f}x the file)  exit {code}  {verdict}\n    {said[:150]}"
         )
         path.unlink()
