@@ -126,7 +126,7 @@ def cycles(draft: Draft) -> Iterator[Diagnostic]:
     groups = [
         sorted(component, key=order.__getitem__)
         for component in _strongly_connected(reading)
-        if len(component) > 1 or component[0] in reading[component[0]]
+        if len(component) > 1 or component[0] in reading.get(component[0], ())
     ]
     for members in sorted(groups, key=lambda group: order[group[0]]):
         yield _cycle_diagnostic(draft, reading, members)

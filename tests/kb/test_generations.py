@@ -8,7 +8,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from kb.checks import _cycle_from, _kahn, _strongly_connected, generations
+from kb.load import check_parsed
 from kb.model import Word, WordKind
+from kb.source import parse_text
 
 
 def lexicon(seed: int) -> tuple[list[Word], set[str]]:
@@ -72,3 +74,12 @@ def test_cycles_are_networkx_strongly_connected_components_each_with_a_shortest_
             if successor in group
         )
         assert len(path) == shortest + 1
+
+
+def test_a_cycle_beside_a_word_whose_entry_failed_is_reported_with_it():
+    """C is declared but has no word (its entry is an error): it is on no cycle."""
+    text = "primitives: {P: grasp}\nwords:\n  A: B and C\n  B: A and P\n  C: []\n"
+    report = check_parsed([parse_text(text, "x.yaml")]).report
+    assert sorted(d.code for d in report.errors) == ["E008", "E010"]
+    (cycle,) = [d for d in report.errors if d.code == "E008"]
+    assert cycle.message == "cycle of 2 words: A -> B -> A"
