@@ -261,12 +261,14 @@ def _compose(
     key: Node | None = None
     root: Node | None = None
     documents = 0
+    last, line = -1, 0  # the last scalar's line, 0-based and 1-based
     while True:
         event = get()
         kind = type(event)
         if kind is scalar_event:
             mark, end = event.start_mark, event.end_mark
-            line = mark.line + 1
+            if mark.line != last:  # a key and its value share one int for their line
+                last, line = mark.line, mark.line + 1
             node: Node = Scalar(
                 line, mark.column + 1, event.value, event.style or "",
                 line if end.line == mark.line else end.line + 1, end.column + 1,
