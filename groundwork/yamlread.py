@@ -28,6 +28,8 @@ The API, smallest first::
 
 from __future__ import annotations
 
+import re
+import sys
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
@@ -46,6 +48,9 @@ MAX_DEPTH = 64
 MAX_REPAIRS = 10
 """Syntax errors repaired (and the file read again) before the reader gives up on the rest."""
 
+LINE_BREAK = re.compile("\r\n|[\r\n\x85\u2028\u2029]")
+"""The line breaks libyaml counts lines by (YAML 1.1's), so a mark's line is an index here."""
+
 
 class Kind(StrEnum):
     """What kind of problem: a reader maps these to its own codes."""
@@ -54,6 +59,8 @@ class Kind(StrEnum):
     ENCODING = "encoding"
     FEATURE = "feature"
     """A tag, an anchor, an alias or too deep a nesting."""
+    LIMIT = "limit"
+    """A mapping or list of more items than the reader was told to take."""
     DUPLICATE = "duplicate"
     UNKNOWN_KEY = "unknown-key"
     TYPE = "type"
@@ -171,13 +178,19 @@ class Parsed:
     """Line number -> the text of a line a syntax error made the reader leave out."""
 
 
-def parse(text: str, *, max_depth: int = MAX_DEPTH) -> tuple[Node | None, list[Problem]]:
-    """The root node of one YAML document (None if empty or unreadable) and every problem."""
-    parsed = parse_lines(text, max_depth=max_depth)
+def parse(
+    text: str, *, max_depth: int = MAX_DEPTH, max_items: int = sys.maxsize
+) -> tuple[Node | None, list[Problem]]:
+    """The root node of one YAML document (None if empty or unreadable) and every problem.
+
+    A mapping or list of more than ``max_items`` items stops the reading (a LIMIT problem,
+    no root): what a huge file would build is never built.
+    """
+    parsed = parse_lines(text, max_depth=max_depth, max_items=max_items)
     return parsed.root, parsed.problems
 
 
-def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
+def parse_lines(text: str, *, max_depth: int = MAX_DEPTH, max_items: int = sys.maxsize) -> Parsed:
     """``parse``, also saying which lines a syntax error made it repair or leave out.
 
     After a syntax error the mistaken line is repaired (a ``:`` added after a key that lacks
@@ -196,18 +209,18 @@ def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
     while True:
         problems: list[Problem] = []
         try:
-            root = _compose(yaml.CSafeLoader(text), problems, max_depth)
+            root = _compose(yaml.CSafeLoader(text), problems, max_depth, max_items)
             return Parsed(root, syntax + problems, skipped)
         except yaml.MarkedYAMLError as error:
             if lines is None:
-                lines = text.split("\n")
+                lines = LINE_BREAK.split(text)
             found = diagnose(error, lines)
             problem = Problem(Kind.SYNTAX, found.line, found.column, found.message, found.hint)
             repaired = found.repaired
         except yaml.YAMLError as error:  # a reader error: a character YAML does not allow
             position = getattr(error, "position", 0)
-            line = text.count("\n", 0, position) + 1
-            start = text.rfind("\n", 0, position) + 1
+            breaks = [match.end() for match in LINE_BREAK.finditer(text, 0, position)]
+            line, start = len(breaks) + 1, breaks[-1] if breaks else 0
             character = getattr(error, "character", 0)
             code = f"#x{ord(character) if isinstance(character, str) else character:04x}"
             problem = Problem(
@@ -217,7 +230,7 @@ def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
                 f"not valid YAML: the control character {code} is not allowed",
                 'remove it (write it escaped inside double quotes if it is meant: "\\x07")',
             )
-            lines = text.split("\n")
+            lines = LINE_BREAK.split(text)
             row = lines[line - 1]
             repaired = row[: position - start] + " " + row[position - start + 1 :]
         syntax.append(problem)
@@ -229,7 +242,9 @@ def parse_lines(text: str, *, max_depth: int = MAX_DEPTH) -> Parsed:
         text = "\n".join(lines)
 
 
-def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) -> Node | None:
+def _compose(
+    loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int, max_items: int
+) -> Node | None:
     """Nodes from libyaml's events, iteratively; tags, anchors, aliases and depth checked.
 
     The hot loop of every big lexicon: the open collection's item list, whether it is a list
@@ -246,12 +261,14 @@ def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) 
     key: Node | None = None
     root: Node | None = None
     documents = 0
+    last, line = -1, 0  # the last scalar's line, 0-based and 1-based
     while True:
         event = get()
         kind = type(event)
         if kind is scalar_event:
             mark, end = event.start_mark, event.end_mark
-            line = mark.line + 1
+            if mark.line != last:  # a key and its value share one int for their line
+                last, line = mark.line, mark.line + 1
             node: Node = Scalar(
                 line, mark.column + 1, event.value, event.style or "",
                 line if end.line == mark.line else end.line + 1, end.column + 1,
@@ -306,13 +323,19 @@ def _compose(loader: yaml.CSafeLoader, problems: list[Problem], max_depth: int) 
             continue
         if current is None:
             root = node
-        elif in_list:
+            continue
+        if in_list:
             items.append(node)
         elif key is None:
             key = node
+            continue
         else:
             items.append((key, node))
             key = None
+        if len(items) > max_items:
+            message = f"more than {max_items:,} items in one {shape(current)[2:]}"
+            problems.append(Problem(Kind.LIMIT, current.line, current.column, message))
+            return None
 
 
 def _feature(event: yaml.NodeEvent, problems: list[Problem]) -> None:
