@@ -1,30 +1,153 @@
 """How many hostile inputs the hardening tests try, and how many end in anything but our own
-clean error (the target: none).
+clean error (the target: none); or, with ``--rev``, what each case of the second corpus does
+on an older revision.
 
-Runs tests/test_hostile.py (the corpus of tests/data/hostile/, special files, damaged
-checkpoints, unwritable outputs) and tests/test_fuzz.py with ``--examples`` generated inputs
-per format, and prints the count of each beside its failures.
+Without ``--rev``: runs tests/test_hostile.py (the corpus of tests/data/hostile/, special files,
+damaged checkpoints, unwritable outputs) and tests/test_fuzz.py with ``--examples`` generated
+inputs per format, and prints the count of each beside its failures.
 
     python benchmarks/bench_hostile.py --examples 1000
+
+With ``--rev REV``: checks REV out in a temporary worktree, puts the second corpus
+(tests/test_hostile2.py, tests/groundwork/test_run_directory.py and tests/conftest.py, as they
+are at ``--tests-from``) into it, and runs each case alone in a subprocess with ``--timeout``
+seconds and ``--memory`` GiB of address space, slow cases included. Each case is counted as a
+clear error, a correct result, a traceback (an exception that is not ours escaped), a hang (the
+timeout), a wrong success (the command succeeded, or the damage was done, where it should not
+have) or a wrong error (our clean error, but not the status or message the case expects).
+
+    nice -n 10 python benchmarks/bench_hostile.py --rev 15d93a4 --tests-from a68afd5
 """
 
 from __future__ import annotations
 
 import argparse
+import collections
+import json
 import os
 import re
+import resource
+import shutil
 import subprocess
 import sys
+import tempfile
+import time
+from collections.abc import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+
+CORPUS = ("tests/test_hostile2.py", "tests/groundwork/test_run_directory.py")
+"""The second hostile corpus (issue 26)."""
+
+SUPPORT = ("tests/conftest.py",)
+"""What the corpus's tests need beside them."""
+
+OUTCOMES = ("clear error", "correct result", "traceback", "hang", "wrong success", "wrong error")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--examples", type=int, default=1000, help="generated inputs per format")
+    parser.add_argument("--rev", help="count the second corpus's outcomes on this revision")
+    parser.add_argument("--tests-from", default="HEAD", help="the corpus as at this revision")
+    parser.add_argument("--timeout", type=float, default=30.0, help="seconds a case may take")
+    parser.add_argument("--memory", type=float, default=8.0, help="GiB of address space a case")
+    parser.add_argument("-k", dest="keyword", help="only the cases pytest -k selects")
     args = parser.parse_args()
-    env = {**os.environ, "GROUNDWORK_FUZZ_EXAMPLES": str(args.examples)}
+    if args.rev:
+        sys.exit(corpus_outcomes(args))
+    fuzz(args.examples)
+
+
+def corpus_outcomes(args: argparse.Namespace) -> int:
+    """Print the outcome of every case of the corpus on ``args.rev``; 0 if all are as expected."""
+    revision = _git("rev-parse", "--short", args.rev)
+    with tempfile.TemporaryDirectory(prefix="bench-hostile-") as scratch:
+        tree = Path(scratch) / "tree"
+        _git("worktree", "add", "--detach", str(tree), revision)
+        try:
+            for name in CORPUS + SUPPORT:
+                text = _git("show", f"{args.tests_from}:{name}", strip=False)
+                (tree / name).parent.mkdir(parents=True, exist_ok=True)
+                (tree / name).write_text(text, encoding="utf-8")
+            shutil.copy(Path(__file__).with_name("hostile_probe.py"), Path(scratch))
+            outcomes = _run_cases(tree, Path(scratch), args)
+        finally:
+            _git("worktree", "remove", "--force", str(tree))
+    counts = collections.Counter(outcome for outcome, _ in outcomes.values())
+    print(f"\n{len(outcomes)} cases of {', '.join(CORPUS)} (as at {args.tests_from}) "
+          f"on {revision}, {args.timeout:g} s each:")  # fmt: skip
+    for outcome in OUTCOMES:
+        print(f"  {outcome:<15}{counts[outcome]:>4}")
+    return 0 if counts["clear error"] + counts["correct result"] == len(outcomes) else 1
+
+
+def _run_cases(
+    tree: Path, probe_dir: Path, args: argparse.Namespace
+) -> dict[str, tuple[str, float]]:
+    env = {**os.environ, "PYTHONPATH": f"{tree}{os.pathsep}{probe_dir}"}
+    env.pop("PYTEST_ADDOPTS", None)
+    pytest = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-p", "hostile_probe",
+              "-m", "slow or not slow", "-q", "--no-header", "-o", "addopts="]  # fmt: skip
+    select = ["-k", args.keyword] if args.keyword else []
+    listed = subprocess.run(
+        [*pytest, "--collect-only", *select, *CORPUS], cwd=tree,
+        env={**env, "HOSTILE_PROBE": os.devnull}, capture_output=True, text=True,
+    ).stdout  # fmt: skip
+    cases = [line for line in listed.splitlines() if "::" in line]
+    outcomes: dict[str, tuple[str, float]] = {}
+    for case in cases:
+        log = probe_dir / "probe.jsonl"
+        log.unlink(missing_ok=True)
+        started = time.monotonic()
+        try:
+            done = subprocess.run(
+                [*pytest, "-x", case], cwd=tree, env={**env, "HOSTILE_PROBE": str(log)},
+                capture_output=True, timeout=args.timeout, preexec_fn=_limits(args.memory),
+                start_new_session=True,
+            )  # fmt: skip
+            lines = log.read_text().splitlines() if log.exists() else []
+            if not lines and done.returncode in (4, 5):  # pytest's usage error, no tests ran
+                raise SystemExit(f"bench_hostile: pytest could not select {case}")
+            outcome = _classify(json.loads(lines[-1])) if lines else "traceback"
+        except subprocess.TimeoutExpired:
+            outcome = "hang"
+        seconds = time.monotonic() - started
+        outcomes[case] = (outcome, seconds)
+        print(f"{outcome:<15}{seconds:6.1f} s  {case}", flush=True)
+    return outcomes
+
+
+def _limits(gib: float) -> Callable[[], None]:
+    def apply() -> None:
+        limit = int(gib * 2**30)
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+    return apply
+
+
+def _classify(case: dict) -> str:
+    """One of ``OUTCOMES`` for a case's probe line (``hostile_probe.py``)."""
+    calls = case["calls"]
+    last_failed = bool(calls) and calls[-1]["exit"] != 0
+    if case["outcome"] == "passed":
+        return "clear error" if case["expects_error"] or last_failed else "correct result"
+    if any(call["traceback"] for call in calls) or not (case["assertion"] or case["ours"]):
+        return "traceback"
+    if case["ours"] or last_failed:
+        return "wrong error"
+    return "wrong success"
+
+
+def _git(*args: str, strip: bool = True) -> str:
+    done = subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, check=True)
+    return done.stdout.strip() if strip else done.stdout
+
+
+def fuzz(examples: int) -> None:
+    """The first corpus and the fuzzers: how many inputs, how many tests fail."""
+    env = {**os.environ, "GROUNDWORK_FUZZ_EXAMPLES": str(examples)}
     command = [
         sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
         "--hypothesis-show-statistics", "-rN",
