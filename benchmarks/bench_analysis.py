@@ -15,7 +15,7 @@ Every step runs as a user runs it, the ``kb`` command in a fresh process, timed 
    the CPU time of the process. Targets (issue 13), all senses: set <= 4,450, bound >= 4,000,
    the same on every run, <= 120 s on one core (CPU time: wall time on a loaded machine is
    longer); first senses with ``--exact``: proved minimum, or the gap, within 10 minutes;
-3. ``kb ground --dictionary DIR --out grounded.yaml``, then ``kb validate --no-motors`` on it;
+3. ``kb ground --dictionary DIR --lexicon grounded.yaml``, then ``kb validate --no-motors`` on it;
 4. ``kb analyze grounded.yaml --format json``: the grounding depth of every word of the
    lexicon that the grounding set makes of WordNet.
 
@@ -222,7 +222,7 @@ def bench(work: Path, args: argparse.Namespace) -> dict[str, object]:
     print(f"    steps: {steps}")
 
     grounded = work / "grounded.yaml"
-    ground_seconds, _ = run(["ground", "--dictionary", str(dictionary), "--out", str(grounded),
+    ground_seconds, _ = run(["ground", "--dictionary", str(dictionary), "--lexicon", str(grounded),
                              "--quiet", *limit])  # fmt: skip
     validate_seconds, out = run(["validate", "--no-motors", str(grounded)])
     print(f"kb ground: {ground_seconds:.1f} s; kb validate --no-motors: {validate_seconds:.1f} s "

@@ -73,7 +73,7 @@ def lexicon_from_csv(csv: Path, where: Path) -> Path:
     """``kb import table`` then ``kb ground``: the grounded lexicon of a CSV/TSV dictionary."""
     kb("import", "table", "--file", str(csv), "--out", str(where), "-q")
     grounded = where / "grounded.yaml"
-    kb("ground", "--dictionary", str(where / "dictionary.yaml"), "--out", str(grounded), "-q")
+    kb("ground", "--dictionary", str(where / "dictionary.yaml"), "--lexicon", str(grounded), "-q")
     return grounded
 
 

@@ -153,7 +153,10 @@ class TrainingConfig(BaseModel, metaclass=_RaisingConfigError):
         "seeded reservoir sample); each minibatch adds as many of them as it has new words",
     )
     record_every: int = Field(
-        100, ge=1, description="iterations between two points of the RMSE curves"
+        100,
+        ge=1,
+        le=MAX_ITERATIONS,
+        description="iterations between two points of the RMSE curves (at most 10,000,000)",
     )
 
     @model_validator(mode="after")

@@ -20,7 +20,7 @@ from groundwork.cli.common import (
     paths_argument,
     quiet_option,
 )
-from groundwork.cli.options import SEED, FiniteFloatRange, figures_option
+from groundwork.cli.options import SEED, FiniteFloatRange, count, figures_option, renamed_option
 from groundwork.errors import OutputError
 from groundwork.extras import require
 from groundwork.listing import counted
@@ -39,6 +39,15 @@ from kb.load import load
 
 T = TypeVar("T")
 
+MAX_MOVES = 1_000_000_000
+"""The most simulated annealing moves one search makes (200 times the default)."""
+
+MAX_ROUNDS = 10_000
+"""The most rounds of swaps, linear relaxations or integer programs (50 times --exact's)."""
+
+MAX_NODES = 100_000_000
+"""The most branch-and-bound nodes an integer program explores (1,000 times --exact's)."""
+
 
 def budget_options(command: Callable[..., T]) -> Callable[..., T]:
     """The grounding-set search's options, handed to the command as ``budget`` and ``exact``."""
@@ -51,19 +60,19 @@ def budget_options(command: Callable[..., T]) -> Callable[..., T]:
         ),
         click.option("--seed", type=SEED, default=DEFAULT_BUDGET.seed,
                      show_default=True, help="Seed of the simulated annealing."),
-        click.option("--moves", type=click.IntRange(min=0), default=DEFAULT_BUDGET.moves,
+        click.option("--moves", type=count(MAX_MOVES, 0), default=DEFAULT_BUDGET.moves,
                      show_default=True, help="Simulated annealing moves (0: the greedy set)."),
-        click.option("--swap-rounds", type=click.IntRange(min=0),
+        click.option("--swap-rounds", type=count(MAX_ROUNDS, 0),
                      default=DEFAULT_BUDGET.swap_rounds, show_default=True,
                      help="Rounds of two-for-one and one-for-one swaps after the annealing."),
-        click.option("--linear-rounds", type=click.IntRange(min=0), default=None,
+        click.option("--linear-rounds", type=count(MAX_ROUNDS, 0), default=None,
                      help="Linear relaxations solved first to tighten the bound's cycles "
                      f"[default: {DEFAULT_BUDGET.linear_rounds}, "
                      f"{Budget.exact().linear_rounds} with --exact]."),
-        click.option("--rounds", type=click.IntRange(min=0), default=None,
+        click.option("--rounds", type=count(MAX_ROUNDS, 0), default=None,
                      help="Integer programs for the lower bound (0: none) [default: "
                      f"{DEFAULT_BUDGET.rounds}, {Budget.exact().rounds} with --exact]."),
-        click.option("--nodes", type=click.IntRange(min=1), default=None,
+        click.option("--nodes", type=count(MAX_NODES), default=None,
                      help=f"Branch-and-bound nodes per integer program [default: "
                      f"{DEFAULT_BUDGET.nodes:,}, {Budget.exact().nodes:,} with --exact]."),
         click.option("--time-limit", type=FiniteFloatRange(min=0), default=None,
@@ -140,7 +149,7 @@ class _Progress:
 @budget_options
 @click.option(
     "--primitives-limit",
-    type=click.IntRange(min=0),
+    type=count(None, 0),
     default=DEFAULT_PRIMITIVES_LIMIT,
     show_default=True,
     help="List a word's primitives (set and multiset) only if it has at most this many; "
@@ -240,14 +249,15 @@ def _plots(
     type=click.Path(path_type=Path),
     help="The dictionary lexicon (a file or a directory; repeat for several).",
 )
-@click.option(
+@renamed_option(
+    "--lexicon",
     "--out",
     "out",
     required=True,
     type=click.Path(dir_okay=False, path_type=Path),
     help="The lexicon file to write.",
 )
-@click.option("--force", is_flag=True, help="Replace OUT if it exists.")
+@click.option("--force", is_flag=True, help="Replace the lexicon file if it exists.")
 @budget_options
 @format_option("text", "json")
 @quiet_option
@@ -263,7 +273,7 @@ def ground(
     """Write a dictionary as a lexicon: its grounding set as primitives, the rest by level.
 
     The primitives' motor programs are left empty (WORD: ~) for you to fill in; until then
-    `kb validate --no-motors OUT` accepts the lexicon.
+    `kb validate --no-motors LEXICON` accepts it.
     """
     progress = _Progress(quiet)
     grounded = progress.run(
@@ -286,8 +296,9 @@ def ground(
         return
     bound = "minimum" if grounding.optimal else f"lower bound {grounding.lower_bound:,}"
     click.echo(
-        f"wrote {out}: {grounding.size:,} primitives (the grounding set, {bound}) and "
-        f"{len(result.words) - grounding.size:,} words in {len(result.curriculum) - 1} levels"
+        f"wrote {out}: {counted(grounding.size, 'primitive')} (the grounding set, {bound}) and "
+        f"{counted(len(result.words) - grounding.size, 'word')} in "
+        f"{counted(len(result.curriculum) - 1, 'level')}"
     )
 
 

@@ -22,6 +22,7 @@ from groundwork.cli.common import (
     paths_argument,
     quiet_option,
 )
+from groundwork.cli.options import MAX_SEEDS, MAX_WORKERS, count
 from groundwork.cli.robot import robot_option
 
 
@@ -30,7 +31,7 @@ from groundwork.cli.robot import robot_option
 @robot_option
 @click.option(
     "--seeds",
-    type=click.IntRange(min=1),
+    type=count(MAX_SEEDS),
     default=100,
     show_default=True,
     help="Episodes per word: seeds 0 to N-1, each its own randomised scene.",
@@ -50,7 +51,7 @@ from groundwork.cli.robot import robot_option
 @click.option("--force", is_flag=True, help="Replace the output directory if it exists.")
 @click.option(
     "--workers",
-    type=click.IntRange(min=1),
+    type=count(MAX_WORKERS),
     default=1,
     show_default=True,
     help="Episodes at once: 1 runs them here; more start a local Ray (the cluster extra),"
@@ -88,7 +89,9 @@ def evaluate(
     from sim.scene_ranges import SceneRanges, load_scene_ranges
 
     base = load_base(paths)
-    chosen = [word.strip() for word in words.split(",") if word.strip()] if words else None
+    chosen = None if words is None else [word.strip() for word in words.split(",") if word.strip()]
+    if chosen == []:
+        raise click.BadParameter(f"{words!r} names no word", param_hint="'--words'")
     for word in chosen or []:
         base.expand(word)  # an unknown word is refused before anything runs
     ranges = load_scene_ranges(scenes_path) if scenes_path else SceneRanges()

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 import click
 
 from groundwork.cli.common import echo_json, format_option, paths_argument, word_argument
+from groundwork.cli.options import count
 from kb.diagnostics import CODES
 from kb.errors import UsageError
 from kb.expansion import MAX_EXPANSION
@@ -155,11 +156,11 @@ def levels(paths: tuple[Path, ...], output_format: str, no_motors: bool) -> None
 @format_option("text", "json")
 @no_motors_option
 @click.option(
-    "--depth", type=click.IntRange(min=0), default=None, help="Show the tree to this depth only."
+    "--depth", type=count(None, 0), default=None, help="Show the tree to this depth only."
 )
 @click.option(
     "--limit",
-    type=click.IntRange(min=1, max=MAX_EXPANSION),
+    type=count(MAX_EXPANSION),
     default=1000,
     show_default=True,
     help="Show at most this many tree lines and primitives of the sequence.",

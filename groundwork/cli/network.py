@@ -26,7 +26,14 @@ from groundwork.cli.common import (
     quiet_option,
     word_argument,
 )
-from groundwork.cli.options import MAX_SEEDS, MAX_WORKERS, SEED, check_seed_span, count
+from groundwork.cli.options import (
+    MAX_SEEDS,
+    MAX_WORKERS,
+    SEED,
+    check_seed_span,
+    count,
+    setting_type,
+)
 from groundwork.cli.progress import LogLines, progress
 from groundwork.listing import counted
 from kb.knowledge import KnowledgeBase
@@ -41,6 +48,10 @@ from net.readings import Reading
 from sim.names import MOTOR_PROGRAM_NAMES
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+
+MAX_RESTARTS = 100
+"""The most times ``kb replicate --restart-stuck`` trains one stuck seed again."""
 
 
 def load_network_base(paths: tuple[Path, ...]) -> KnowledgeBase:
@@ -68,7 +79,9 @@ def config_options(command: F) -> F:
             choices = click.Choice(get_args(field.annotation))
             option = click.option(f"--{flag}", name, type=choices, default=None, help=text)
         else:
-            option = click.option(f"--{flag}", name, type=field.annotation, default=None, help=text)
+            option = click.option(
+                f"--{flag}", name, type=setting_type(field), default=None, help=text
+            )
         command = option(command)
     return command
 
@@ -400,7 +413,7 @@ def activate(
 @click.option(
     "--restart-stuck",
     "restarts",
-    type=click.IntRange(min=0),
+    type=count(MAX_RESTARTS, 0),
     default=0,
     show_default=True,
     help="Train a stuck seed again from new random streams, up to this many times; every "

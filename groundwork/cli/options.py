@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TypeVar
 
 import click
+from pydantic.fields import FieldInfo
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -21,7 +23,26 @@ MAX_SEEDS = 100_000
 MAX_WORKERS = 1024
 """The most worker processes one command starts."""
 
-class Seed(click.IntRange):
+
+class Count(click.IntRange):
+    """A whole number in the digits 0-9, from ``min`` to ``max`` (Python's ``int`` also reads
+    other scripts' digits, such as the Arabic-Indic three or a full-width two, and '1_000')."""
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        if isinstance(value, str) and not re.fullmatch(r"\s*[+-]?[0-9]+\s*", value):
+            self.fail(f"{value!r} is not a whole number in the digits 0-9.", param, ctx)
+        return super().convert(value, param, ctx)
+
+
+def count(limit: int | None, minimum: int = 1) -> Count:
+    """The type of every count option (``--seeds``, ``--workers``, ``--iterations``, a
+    search's rounds): ``minimum`` to ``limit`` (None: a count whose size costs no work), one
+    message for every command: "Invalid value for '--seeds': 0 is not in the range
+    1<=x<=100000."."""
+    return Count(minimum, limit)
+
+
+class Seed(Count):
     """A seed: a whole number from 0 to 2**64 - 1."""
 
     name = "seed"
@@ -40,9 +61,26 @@ SEED = Seed()
 """The type of every ``--seed``, ``--first-seed`` and ``--network-seed``: 0 to 2**64 - 1."""
 
 
-def count(limit: int, minimum: int = 1) -> click.IntRange:
-    """The type of a count option (``--seeds``, ``--workers``): ``minimum`` to ``limit``."""
-    return click.IntRange(minimum, limit)
+def setting_type(field: FieldInfo) -> click.ParamType | type:
+    """The type of the option of a pydantic model's field: a number checked against the
+    field's bounds as every count and fraction is (``count``, ``FiniteFloatRange``)."""
+    bounds = {
+        name: getattr(rule, name)
+        for rule in field.metadata
+        for name in ("ge", "gt", "le", "lt")
+        if hasattr(rule, name)
+    }
+    if field.annotation is int:
+        return count(bounds.get("le"), bounds.get("ge", 0))
+    if field.annotation is float:
+        return FiniteFloatRange(
+            bounds.get("ge", bounds.get("gt")),
+            bounds.get("le", bounds.get("lt")),
+            min_open="gt" in bounds,
+            max_open="lt" in bounds,
+        )
+    assert field.annotation is not None
+    return field.annotation
 
 
 def check_seed_span(first: int, n: int, first_option: str = "--first-seed") -> None:
@@ -65,7 +103,7 @@ class FiniteFloatRange(click.FloatRange):
     ) -> float:
         number = super().convert(value, param, ctx)
         if not math.isfinite(number):
-            self.fail(f"{value!r} is not a finite number", param, ctx)
+            self.fail(f"{value!r} is not a finite number.", param, ctx)
         return number
 
 
@@ -94,13 +132,56 @@ class FigureFile(click.Path):
         return path
 
 
-def figures_option(dest: str, *, old: str, **settings: Any) -> Callable[[F], F]:
-    """``--figures DIR`` (a directory of figures) or ``--figure FILE`` (one), by the name of
-    ``dest``'s type; ``old`` is the option's former name, still read, not shown."""
-    flag = "--figure" if isinstance(settings.get("type"), FigureFile) else "--figures"
+class _Required(click.Option):
+    """A required option whose former spelling may stand for it: required in its help, the
+    requirement checked by ``renamed_option`` once both spellings are read."""
+
+    def get_help_extra(self, ctx: click.Context) -> Any:
+        return {**super().get_help_extra(ctx), "required": "required"}
+
+
+def renamed_option(
+    flag: str, old: str, dest: str, *, required: bool = False, **settings: Any
+) -> Callable[[F], F]:
+    """``flag``, and ``old``, its former spelling: still read so that no script breaks, not
+    shown in the help, and said on standard error to be the former name when used."""
+
+    both = f"{old} is the former name of {flag}: give {flag} alone"
+
+    given = f"groundwork.renamed:{old}"  # in ctx.meta: the former spelling was given
+
+    def former(ctx: click.Context, param: click.Parameter, value: Any) -> None:
+        if value is None:
+            return
+        if ctx.get_parameter_source(dest) is click.core.ParameterSource.COMMANDLINE:
+            raise click.UsageError(both, ctx)
+        click.echo(f"warning: {old} is the former name of {flag}; use {flag}", err=True)
+        ctx.meta[given] = True
+        ctx.params[dest] = value
+
+    def check(ctx: click.Context, param: click.Parameter, value: Any) -> Any:
+        if ctx.meta.get(given):
+            if ctx.get_parameter_source(dest) is click.core.ParameterSource.COMMANDLINE:
+                raise click.UsageError(both, ctx)
+            return ctx.params[dest]
+        if required and value is None:
+            raise click.MissingParameter(ctx=ctx, param=param)
+        return value
+
+    hidden = {key: value for key, value in settings.items() if key != "default"}
 
     def decorate(command: F) -> F:
-        command = click.option(old, dest, hidden=True, **settings)(command)
-        return click.option(flag, dest, **settings)(command)
+        command = click.option(
+            old, f"{dest}_former", hidden=True, expose_value=False, callback=former, **hidden
+        )(command)
+        kind = _Required if required else click.Option
+        return click.option(flag, dest, cls=kind, callback=check, **settings)(command)
 
     return decorate
+
+
+def figures_option(dest: str, *, old: str, **settings: Any) -> Callable[[F], F]:
+    """``--figures DIR`` (a directory of figures) or ``--figure FILE`` (one), by the name of
+    ``dest``'s type; ``old`` is the option's former name (``renamed_option``)."""
+    flag = "--figure" if isinstance(settings.get("type"), FigureFile) else "--figures"
+    return renamed_option(flag, old, dest, **settings)

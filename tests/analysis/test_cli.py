@@ -123,7 +123,7 @@ def test_a_cyclic_lexicon_without_dictionary_is_an_error(runner, write):
 def test_ground_writes_a_lexicon_that_validates_without_motors(runner, write, tmp_path):
     out = tmp_path / "grounded.yaml"
     result = runner.invoke(
-        cli, ["ground", "--dictionary", str(write(DICTIONARY)), "--out", str(out)]
+        cli, ["ground", "--dictionary", str(write(DICTIONARY)), "--lexicon", str(out)]
     )
     assert result.exit_code == 0, result.output
     assert f"wrote {out}: 3 primitives (the grounding set, minimum) and 6 words" in result.output
@@ -146,7 +146,9 @@ def test_ground_keeps_definitions_and_glosses(runner, write, tmp_path):
     )
     out = tmp_path / "grounded.yaml"
     assert (
-        runner.invoke(cli, ["ground", "--dictionary", str(dictionary), "--out", str(out)]).exit_code
+        runner.invoke(
+            cli, ["ground", "--dictionary", str(dictionary), "--lexicon", str(out)]
+        ).exit_code
         == 0
     )
     base = kb.load([out], require_motors=False)
@@ -161,7 +163,9 @@ def test_ground_keeps_definitions_and_glosses(runner, write, tmp_path):
 def test_ground_keeps_the_motor_programs_a_dictionary_gives(runner, tmp_path):
     out = tmp_path / "grounded.yaml"
     paper = str(kb.default_lexicon())
-    assert runner.invoke(cli, ["ground", "--dictionary", paper, "--out", str(out)]).exit_code == 0
+    assert (
+        runner.invoke(cli, ["ground", "--dictionary", paper, "--lexicon", str(out)]).exit_code == 0
+    )
     assert runner.invoke(cli, ["validate", str(out)]).exit_code == 0
     grounded, shipped = kb.load([out]), kb.load()
     assert {w.name: w.motor for w in grounded.primitives} == {
@@ -174,7 +178,9 @@ def test_an_unwritable_output_is_a_clean_error(runner, write, tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("not a directory")
     path = str(write(DICTIONARY))
-    result = runner.invoke(cli, ["ground", "--dictionary", path, "--out", str(blocker / "x.yaml")])
+    result = runner.invoke(
+        cli, ["ground", "--dictionary", path, "--lexicon", str(blocker / "x.yaml")]
+    )
     assert result.exit_code == 1
     assert "Traceback" not in result.output and "x.yaml" in result.output
     result = runner.invoke(cli, ["analyze", "--plots", str(blocker / "plots"), "-q"])

@@ -90,12 +90,12 @@ def test_kb_ground_refuses_to_overwrite_and_never_copies_a_motor_value_raw(runne
     )
     out = tmp_path / "grounded.yaml"
     out.write_text("mine", encoding="utf-8")
-    result = runner.invoke(cli, ["ground", "--dictionary", str(dictionary), "--out", str(out)])
+    result = runner.invoke(cli, ["ground", "--dictionary", str(dictionary), "--lexicon", str(out)])
     assert result.exit_code == 2 and "--force" in result.output
     assert out.read_text(encoding="utf-8") == "mine"
     with pytest.raises(OutputExistsError):
         ground_dictionary([dictionary], out)
-    result = runner.invoke(cli, ["ground", "--dictionary", str(dictionary), "--out", str(out),
+    result = runner.invoke(cli, ["ground", "--dictionary", str(dictionary), "--lexicon", str(out),
                                  "--force"])  # fmt: skip
     assert result.exit_code == 0, result.output
     lexicon, graph = kb.load_dictionary([out])

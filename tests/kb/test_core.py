@@ -135,7 +135,7 @@ def test_init_and_import_table_need_no_extra(tmp_path):
         (["activate", "ACCEPT", "--checkpoint", "x"], "network"),
         (["cache", "warm"], "network"),
         (["analyze", "--dictionary", "lexicon/"], "dictionary"),
-        (["ground", "--dictionary", "lexicon/", "--out", "x.yaml"], "dictionary"),
+        (["ground", "--dictionary", "lexicon/", "--lexicon", "x.yaml"], "dictionary"),
     ],
     ids=lambda value: " ".join(value) if isinstance(value, list) else value,
 )

@@ -234,7 +234,7 @@ def test_a_second_writer_is_refused_at_start_not_after_training(runner, tmp_path
 def test_an_infinite_learning_rate_is_refused_before_training(runner, tmp_path):
     result = runner.invoke(cli, ["train", "--learning-rate", "inf", "--out", str(tmp_path / "o")])
     assert result.exit_code == 2
-    assert "learning_rate: Input should be a finite number" in result.output
+    assert "Invalid value for '--learning-rate': inf is not in the range 0<x<=100." in result.output
     assert not (tmp_path / "o").exists()
 
 

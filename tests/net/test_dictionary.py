@@ -41,7 +41,7 @@ def grounded(tmp_path_factory: pytest.TempPathFactory) -> Path:
     imported = runner.invoke(cli, ["import", "table", "--file", str(table), "--out", str(where)])
     assert imported.exit_code == 0, imported.output
     lexicon = where / "grounded.yaml"
-    ground = ["ground", "--dictionary", str(where / "dictionary.yaml"), "--out", str(lexicon)]
+    ground = ["ground", "--dictionary", str(where / "dictionary.yaml"), "--lexicon", str(lexicon)]
     result = runner.invoke(cli, [*ground, "--moves", "20000"])
     assert result.exit_code == 0, result.output
     return lexicon
