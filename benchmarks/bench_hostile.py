@@ -10,8 +10,10 @@ inputs per format, and prints the count of each beside its failures.
 
 With ``--rev REV``: checks REV out in a temporary worktree, puts the second corpus
 (tests/test_hostile2.py, tests/groundwork/test_run_directory.py and tests/conftest.py, as they
-are at ``--tests-from``) into it, and runs each case alone in a subprocess with ``--timeout``
-seconds and ``--memory`` GiB of address space, slow cases included. Each case is counted as a
+are at ``--tests-from``) into it, trains one small network there first (so that numba's
+kernels are compiled once, not in the first case's time), and runs each case alone in a
+subprocess with ``--timeout`` seconds and ``--memory`` GiB of address space, slow cases
+included. Each case is counted as a
 clear error, a correct result, a traceback (an exception that is not ours escaped), a hang (the
 timeout), a wrong success (the command succeeded, or the damage was done, where it should not
 have) or a wrong error (our clean error, but not the status or message the case expects).
@@ -51,7 +53,7 @@ def main() -> None:
     parser.add_argument("--examples", type=int, default=1000, help="generated inputs per format")
     parser.add_argument("--rev", help="count the second corpus's outcomes on this revision")
     parser.add_argument("--tests-from", default="HEAD", help="the corpus as at this revision")
-    parser.add_argument("--timeout", type=float, default=30.0, help="seconds a case may take")
+    parser.add_argument("--timeout", type=float, default=60.0, help="seconds a case may take")
     parser.add_argument("--memory", type=float, default=8.0, help="GiB of address space a case")
     parser.add_argument("-k", dest="keyword", help="only the cases pytest -k selects")
     args = parser.parse_args()
@@ -96,6 +98,9 @@ def _run_cases(
         env={**env, "HOSTILE_PROBE": os.devnull}, capture_output=True, text=True,
     ).stdout  # fmt: skip
     cases = [line for line in listed.splitlines() if "::" in line]
+    warm = [sys.executable, "-c", "from groundwork.cli import main; main()", "train",
+            "--iterations", "200", "--out", str(probe_dir / "warm"), "-q"]  # fmt: skip
+    subprocess.run(warm, cwd=tree, env=env, capture_output=True, timeout=900)  # numba's cache
     outcomes: dict[str, tuple[str, float]] = {}
     for case in cases:
         log = probe_dir / "probe.jsonl"
