@@ -40,7 +40,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 CORPUS = ("tests/test_hostile2.py", "tests/groundwork/test_run_directory.py")
-"""The second hostile corpus (issue 26)."""
+"""The second hostile corpus (issue 26), the default of ``--tests``."""
 
 SUPPORT = ("tests/conftest.py",)
 """What the corpus's tests need beside them."""
@@ -53,6 +53,7 @@ def main() -> None:
     parser.add_argument("--examples", type=int, default=1000, help="generated inputs per format")
     parser.add_argument("--rev", help="count the second corpus's outcomes on this revision")
     parser.add_argument("--tests-from", default="HEAD", help="the corpus as at this revision")
+    parser.add_argument("--tests", nargs="+", default=list(CORPUS), help="the corpus's files")
     parser.add_argument("--timeout", type=float, default=60.0, help="seconds a case may take")
     parser.add_argument("--memory", type=float, default=8.0, help="GiB of address space a case")
     parser.add_argument("-k", dest="keyword", help="only the cases pytest -k selects")
@@ -69,7 +70,7 @@ def corpus_outcomes(args: argparse.Namespace) -> int:
         tree = Path(scratch) / "tree"
         _git("worktree", "add", "--detach", str(tree), revision)
         try:
-            for name in CORPUS + SUPPORT:
+            for name in [*args.tests, *SUPPORT]:
                 text = _git("show", f"{args.tests_from}:{name}", strip=False)
                 (tree / name).parent.mkdir(parents=True, exist_ok=True)
                 (tree / name).write_text(text, encoding="utf-8")
@@ -78,7 +79,7 @@ def corpus_outcomes(args: argparse.Namespace) -> int:
         finally:
             _git("worktree", "remove", "--force", str(tree))
     counts = collections.Counter(outcome for outcome, _ in outcomes.values())
-    print(f"\n{len(outcomes)} cases of {', '.join(CORPUS)} (as at {args.tests_from}) "
+    print(f"\n{len(outcomes)} cases of {', '.join(args.tests)} (as at {args.tests_from}) "
           f"on {revision}, {args.timeout:g} s each:")  # fmt: skip
     for outcome in OUTCOMES:
         print(f"  {outcome:<15}{counts[outcome]:>4}")
@@ -94,7 +95,7 @@ def _run_cases(
               "-m", "slow or not slow", "-q", "--no-header", "-o", "addopts="]  # fmt: skip
     select = ["-k", args.keyword] if args.keyword else []
     listed = subprocess.run(
-        [*pytest, "--collect-only", *select, *CORPUS], cwd=tree,
+        [*pytest, "--collect-only", *select, *args.tests], cwd=tree,
         env={**env, "HOSTILE_PROBE": os.devnull}, capture_output=True, text=True,
     ).stdout  # fmt: skip
     cases = [line for line in listed.splitlines() if "::" in line]

@@ -80,9 +80,13 @@ def lexicon_files(paths: Iterable[PathLike] | None = None) -> list[tuple[Path | 
             files.append((path, shown))
 
     for path in given:
+        try:
+            is_dir = path is not None and path.is_dir()
+        except OSError as error:  # a name longer than the file system allows, say
+            raise UsageError(f"{path}: {(error.strerror or str(error)).lower()}") from None
         if path is None:
             add(None, "<stdin>")
-        elif path.is_dir():
+        elif is_dir:
             found = sorted(
                 p for p in path.rglob("*") if p.suffix in LEXICON_SUFFIXES and p.is_file()
             )

@@ -6,13 +6,19 @@ are checked before any work), or in a correct result.
 """
 
 import importlib
+import os
+import signal
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import click
 import pytest
 
 from groundwork.cli import COMMANDS, cli
 
+ROOT = Path(__file__).parents[1]
 HUGE = "99999999999999999999999"
 DICTIONARY = "words:\n  EGG: [HEN]\n  HEN: [EGG, BIRD]\n  BIRD: [HEN]\n"
 
@@ -76,6 +82,8 @@ CASES = [
     (["ground", "--dictionary", "dictionary.yaml", "--out", "a", "--lexicon", "b"], "alone"),
     (["import", "table", "--file", "dictionary.yaml", "--out", "dictionary.yaml"], "is a file"),
     (["train", "--config", ".", "-q"], "'--config': File '.' is a directory."),
+    (["validate", "a/" * 3000], "file name too long"),  # was OSError from pathlib
+    (["expand", "GRASP", "b" * 5000], "file name too long"),
 ]
 
 
@@ -151,3 +159,50 @@ def test_a_former_figure_option_says_its_new_name(runner, tmp_path):
     assert result.exit_code == 0, result.output
     assert "warning: --plots is the former name of --figures; use --figures" in result.stderr
     assert any((tmp_path / "p").glob("*.png"))
+
+
+# -- processes: the streams and signals a shell gives ------------------------------------------
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+def test_a_full_disk_under_standard_output_is_a_clean_error():
+    with open("/dev/full", "w") as full:
+        done = subprocess.run(
+            [sys.executable, "-c", "from groundwork.cli import main; main()", "levels"],
+            stdout=full, stderr=subprocess.PIPE, text=True, timeout=60,
+            env={**os.environ, "PYTHONPATH": str(ROOT)},
+        )  # fmt: skip
+    assert done.returncode == 1
+    assert done.stderr == "kb: error: cannot write standard output: no space left on device\n"
+
+
+def test_a_closed_standard_output_is_an_error_not_a_silent_success():
+    command = f"{sys.executable} -c 'from groundwork.cli import main; main()' levels >&-"
+    done = subprocess.run(
+        ["bash", "-c", command], capture_output=True, text=True, timeout=60,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+    )  # fmt: skip
+    assert done.returncode == 1, done.stderr
+    assert "kb: error: standard output is closed; give it a file (> FILE)" in done.stderr
+
+
+def test_an_interrupted_training_stops_at_once_and_leaves_nothing(tmp_path):
+    args = ["train", "--out", "run", "--iterations", "5000000", "--record-every", "1000"]
+    training = subprocess.Popen(
+        [sys.executable, "-c", "from groundwork.cli import main; main()", *args],
+        cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),  # as a terminal's
+    )  # fmt: skip
+    try:
+        assert "started" in training.stderr.readline()  # the training is under way
+        time.sleep(0.5)
+        training.send_signal(signal.SIGINT)
+        stopped = time.monotonic()
+        _, stderr = training.communicate(timeout=30)
+    finally:
+        training.kill()
+    assert time.monotonic() - stopped < 10
+    assert training.returncode == 130
+    assert stderr.strip().endswith("kb: interrupted") and "Traceback" not in stderr
+    assert os.listdir(tmp_path) == []  # no run, no staging directory, no lock

@@ -103,9 +103,19 @@ def cli() -> None:
 
 
 def main() -> None:
-    """Entry point of the ``kb`` console script: click's own errors in the one ``kb`` style."""
+    """Entry point of the ``kb`` console script: click's own errors in the one ``kb`` style,
+    and a standard output that is closed or cannot be written (a full disk) a clean error."""
+    if sys.stdout is None:  # started with its standard output closed (>&-)
+        click.echo(f"{ERROR_PREFIX}standard output is closed; give it a file (> FILE)", err=True)
+        sys.exit(1)
     try:
         code = cli.main(prog_name="kb", standalone_mode=False)
+    except OSError as error:
+        if error.filename is not None:  # every file kb writes reports its own errors
+            raise
+        reason = (error.strerror or str(error)).lower()
+        click.echo(f"{ERROR_PREFIX}cannot write standard output: {reason}", err=True)
+        code = 1
     except click.exceptions.Exit as exit_:
         code = exit_.exit_code
     except click.UsageError as error:
