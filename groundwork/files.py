@@ -325,6 +325,9 @@ def _not_ours(path: Path) -> str | None:
     """Why ``path`` cannot be proven a run directory groundwork wrote, or None when it is one:
     its manifest is ours, lists every file the directory holds and nothing else, and every
     hash matches (so replacing it deletes nothing but a run)."""
+    manifest_path = path / MANIFEST
+    if not manifest_path.exists() and not manifest_path.is_symlink():
+        return f"it has no {MANIFEST}"  # a user's directory, or a run cut short before its end
     try:
         manifest = check_complete(path, verify=True)
     except InputError as error:

@@ -206,3 +206,14 @@ def test_an_interrupted_training_stops_at_once_and_leaves_nothing(tmp_path):
     assert training.returncode == 130
     assert stderr.strip().endswith("kb: interrupted") and "Traceback" not in stderr
     assert os.listdir(tmp_path) == []  # no run, no staging directory, no lock
+
+
+def test_force_into_a_users_directory_says_why_it_is_not_a_run(runner, tmp_path):
+    mine = tmp_path / "notes"
+    mine.mkdir()
+    (mine / "todo.txt").write_text("mine")
+    result = runner.invoke(cli, ["train", "--out", str(mine), "--force", "--iterations", "200"])
+    assert result.exit_code == 1, result.output
+    assert "it is not a training run groundwork wrote (it has no manifest.json)" in result.output
+    assert "write it again" not in result.output  # the advice for a checkpoint cut short
+    assert (mine / "todo.txt").read_text() == "mine"

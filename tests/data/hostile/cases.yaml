@@ -53,4 +53,4 @@
 - {file: config-two-documents.yaml, args: [train, --config, "{file}", --out, "{out}"], exit: 1,
    message: "config-two-documents.yaml:2:1: not valid YAML: expected a single document"}
 - {file: lexicon-dot-dot-name.yaml, args: [train, "{file}", --learning-rate, inf], exit: 2,
-   message: "learning_rate: Input should be a finite number"}
+   message: "'--learning-rate': inf is not in the range 0<x<=100."}
