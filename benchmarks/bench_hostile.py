@@ -107,6 +107,7 @@ def _run_cases(
         log = probe_dir / "probe.jsonl"
         log.unlink(missing_ok=True)
         started = time.monotonic()
+        case_shown = case  # and the exception's name when one escaped the test
         try:
             done = subprocess.run(
                 [*pytest, "-x", case], cwd=tree, env={**env, "HOSTILE_PROBE": str(log)},
@@ -116,12 +117,15 @@ def _run_cases(
             lines = log.read_text().splitlines() if log.exists() else []
             if not lines and done.returncode in (4, 5):  # pytest's usage error, no tests ran
                 raise SystemExit(f"bench_hostile: pytest could not select {case}")
-            outcome = _classify(json.loads(lines[-1])) if lines else "traceback"
+            probe = json.loads(lines[-1]) if lines else {}
+            outcome = _classify(probe) if probe else "traceback"
+            if outcome == "traceback" and probe.get("error"):
+                case_shown = f"{case}  ({probe['error']})"
         except subprocess.TimeoutExpired:
             outcome = "hang"
         seconds = time.monotonic() - started
         outcomes[case] = (outcome, seconds)
-        print(f"{outcome:<15}{seconds:6.1f} s  {case}", flush=True)
+        print(f"{outcome:<15}{seconds:6.1f} s  {case_shown}", flush=True)
     return outcomes
 
 
