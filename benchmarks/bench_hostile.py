@@ -12,8 +12,8 @@ With ``--rev REV``: checks REV out in a temporary worktree, puts the second corp
 (tests/test_hostile2.py, tests/groundwork/test_run_directory.py and tests/conftest.py, as they
 are at ``--tests-from``) into it, trains one small network there first (so that numba's
 kernels are compiled once, not in the first case's time), and runs each case alone in a
-subprocess with ``--timeout`` seconds and ``--memory`` GiB of address space, slow cases
-included. Each case is counted as a
+subprocess with ``--timeout`` seconds, ``--memory`` GiB of address space and a /dev of its
+own (``PRIVATE_DEV``), slow cases included. Each case is counted as a
 clear error, a correct result, a traceback (an exception that is not ours escaped), a hang (the
 timeout), a wrong success (the command succeeded, or the damage was done, where it should not
 have) or a wrong error (our clean error, but not the status or message the case expects).
@@ -45,6 +45,19 @@ CORPUS = ("tests/test_hostile2.py", "tests/groundwork/test_run_directory.py")
 SUPPORT = ("tests/conftest.py",)
 """What the corpus's tests need beside them."""
 
+PRIVATE_DEV = """set -e
+mount -t tmpfs -o mode=755 none /dev
+for node in null:3 zero:5 full:7 random:8 urandom:9; do
+  mknod -m 666 "/dev/${node%:*}" c 1 "${node#*:}"
+done
+mkdir /dev/shm && mount -t tmpfs -o mode=1777 none /dev/shm
+ln -s /proc/self/fd /dev/fd
+for fd in 0:stdin 1:stdout 2:stderr; do ln -s "/proc/self/fd/${fd%:*}" "/dev/${fd#*:}"; done
+exec "$@"
+"""
+"""Each case's own /dev (a mount namespace): old code told to write ``--out /dev/null --force``
+replaced the machine's /dev/null with a regular file (as root), for every process on it."""
+
 OUTCOMES = ("clear error", "correct result", "traceback", "hang", "wrong success", "wrong error")
 
 
@@ -63,8 +76,16 @@ def main() -> None:
     fuzz(args.examples)
 
 
+SANDBOX = ("unshare", "--mount", "--propagation", "private", "sh", "-c", PRIVATE_DEV, "sh")
+"""How each case is started: in a mount namespace of its own, with ``PRIVATE_DEV``."""
+
+
 def corpus_outcomes(args: argparse.Namespace) -> int:
     """Print the outcome of every case of the corpus on ``args.rev``; 0 if all are as expected."""
+    if subprocess.run([*SANDBOX, "true"], capture_output=True).returncode != 0:
+        sys.exit(
+            "bench_hostile --rev: each case needs a /dev of its own (unshare --mount, as root)"
+        )
     revision = _git("rev-parse", "--short", args.rev)
     with tempfile.TemporaryDirectory(prefix="bench-hostile-") as scratch:
         tree = Path(scratch) / "tree"
@@ -110,7 +131,7 @@ def _run_cases(
         case_shown = case  # and the exception's name when one escaped the test
         try:
             done = subprocess.run(
-                [*pytest, "-x", case], cwd=tree, env={**env, "HOSTILE_PROBE": str(log)},
+                [*SANDBOX, *pytest, "-x", case], cwd=tree, env={**env, "HOSTILE_PROBE": str(log)},
                 capture_output=True, timeout=args.timeout, preexec_fn=_limits(args.memory),
                 start_new_session=True,
             )  # fmt: skip
