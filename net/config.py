@@ -159,7 +159,10 @@ class TrainingConfig(BaseModel, metaclass=_RaisingConfigError):
         "level's fidelity (the forgetting curve; 0: about 10 over the run)",
     )
     record_every: int = Field(
-        100, ge=1, description="iterations between two points of the RMSE curves"
+        100,
+        ge=1,
+        le=MAX_ITERATIONS,
+        description="iterations between two points of the RMSE curves (at most 10,000,000)",
     )
 
     @model_validator(mode="after")
