@@ -9,6 +9,7 @@ from the embodiment, for each way a program uses the hand (from above, pushing, 
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -16,6 +17,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from sim import exact
 from sim.face import Face
 from sim.gaze import Gaze
 from sim.kinematics import Kinematics, Pose
@@ -325,10 +327,10 @@ class Embodiment(ABC):
         are now. With ``below``, only the part of the hand at most that high above the tool
         frame counts (what meets an object of that height)."""
         rotation = np.array(self.client.getMatrixFromQuaternion(orientation)).reshape(3, 3)
-        points = self._hand_hull() @ rotation.T
+        points = exact.matmul(self._hand_hull(), rotation.T)
         if below is not None:
             points = points[points[:, 2] <= below]
-        return float((points @ axis).max())
+        return float(exact.matmul(points, axis).max())
 
     def _hand_hull(self) -> np.ndarray:
         """The vertices of the hand links' collision hulls in the tool frame."""
@@ -339,8 +341,8 @@ class Embodiment(ABC):
             state = self.client.getLinkState(self.body, link, computeForwardKinematics=True)
             # getMeshData gives the vertices in the link's centre-of-mass frame.
             vertices = np.array(self.client.getMeshData(self.body, link)[1])
-            world = vertices @ _matrix(self.client, state[1]).T + np.array(state[0])
-            points.append((world - tool_position) @ to_tool.T)
+            world = exact.matmul(vertices, _matrix(self.client, state[1]).T) + np.array(state[0])
+            points.append(exact.matmul(world - tool_position, to_tool.T))
         return np.vstack(points)
 
     def blocked(self, positions: np.ndarray, approach: bool = False) -> str:
@@ -371,7 +373,7 @@ class Embodiment(ABC):
         self.kinematics.follow(self.world)
         moves = []
         for step in steps:
-            count = max(1, int(np.ceil(np.linalg.norm(step.target[0] - here[0]) / LINE_STEP)))
+            count = max(1, math.ceil(exact.norm(step.target[0] - here[0]) / LINE_STEP))
             path = [q[self.arm]]
             for k in range(1, count + 1):
                 point = (

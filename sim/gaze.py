@@ -15,11 +15,13 @@ cannot move: looking is then a no-op and :meth:`Gaze.error` says how far off it 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from sim import exact
 from sim.motion import JointMove
 
 if TYPE_CHECKING:
@@ -63,11 +65,17 @@ def _angles(direction: np.ndarray) -> np.ndarray:
     viewer high above a face turned down to the object has a yaw of nearly pi, and the
     solver's steps from it swung the neck from limit to limit."""
     _, y, z = direction
-    side = float(np.hypot(y, z))
+    side = math.hypot(y, z)
     if side < 1e-12:
         return np.zeros(2)
-    angle = float(np.arctan2(side, direction[0]))
+    angle = math.atan2(side, direction[0])
     return angle * np.array([y, z]) / side
+
+
+def _off(direction: np.ndarray) -> float:
+    """The angle (rad) between ``direction`` (a unit vector in the face frame) and straight
+    ahead."""
+    return math.acos(min(1.0, max(-1.0, float(direction[0]))))
 
 
 class Gaze:
@@ -91,12 +99,12 @@ class Gaze:
             position, orientation = self.body.client.multiplyTransforms(*link, *face.offset)
             position = np.array(position)
         rotation = np.array(self.body.client.getMatrixFromQuaternion(orientation)).reshape(3, 3)
-        local = rotation.T @ (np.asarray(point, dtype=float) - position)
-        return local / np.linalg.norm(local)
+        local = exact.matmul(rotation.T, np.asarray(point, dtype=float) - position)
+        return local / exact.norm(local)
 
     def error(self, point: Sequence[float]) -> float:
         """The angle (rad) between where the face points now and ``point``."""
-        return float(np.arccos(np.clip(self.direction(point)[0], -1.0, 1.0)))
+        return _off(self.direction(point))
 
     def solve(
         self, point: Sequence[float], joints: np.ndarray, start: np.ndarray | None = None
@@ -116,12 +124,12 @@ class Gaze:
                 nudged = q.copy()
                 nudged[joint] += 1e-4
                 jacobian[:, column] = (_angles(self.direction(point, nudged)) - residual) / 1e-4
-            step = np.linalg.lstsq(jacobian, -residual, rcond=None)[0]
+            step = exact.least_squares(jacobian, -residual)
             # A full Newton step from a head turned far aside overshoots (the trunk was sent
             # to its forward limit for a viewer it should have leant back for).
             step *= min(1.0, MAX_STEP / max(float(np.abs(step).max()), 1e-12))
             q[joints] = np.clip(q[joints] + step, lower, upper)
-        off = float(np.arccos(np.clip(self.direction(point, q)[0], -1.0, 1.0)))
+        off = _off(self.direction(point, q))
         return q[joints], off
 
     def look_at(self, point: Sequence[float], description: str) -> list[JointMove]:
@@ -188,7 +196,7 @@ class Gaze:
                 solution = kinematics.solve(hand, q, position_tolerance=HAND_SAG / 2)
             q[arm] = solution.positions[arm]
             offset = kinematics.tool_pose(q)[0] - hand[0]
-            error = float(np.linalg.norm(offset))
+            error = exact.norm(offset)
             if error > HAND_KEPT or offset[2] < -HAND_SAG:
                 raise Unreachable(
                     f"turning the trunk to face the viewer, the arm cannot keep the held object"

@@ -18,6 +18,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from sim import exact
 from sim.embodiment import Embodiment
 from sim.outcome import Outcome
 from sim.physics import TIMESTEP
@@ -136,7 +137,7 @@ class HoldWatch:
                 return "slipped out of the grip (thumb and fingers no longer on opposing sides)"
             return "fell from the hand"
         assert self._reference is not None
-        slip = float(np.linalg.norm(self._in_palm() - self._reference))
+        slip = exact.norm(self._in_palm() - self._reference)
         if slip > SLIP_TOLERANCE:
             return f"slipped {slip * 100:.1f} cm in the hand (at most {SLIP_TOLERANCE * 100:.1f})"
         if not self._grounded and self._program not in SETS_DOWN and self._low():

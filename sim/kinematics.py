@@ -7,6 +7,7 @@ simulated robot, whose joints are only ever driven by its motors.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -15,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from groundwork.native import native_output_silenced
+from sim import exact
 from sim.physics import connect
 from sim.world import World, build_object, build_table
 
@@ -47,8 +49,7 @@ def orientation_distance(a: Sequence[float], b: Sequence[float]) -> float:
     >>> round(orientation_distance((0, 0, 0, 1), (0, 0, 0.7071068, 0.7071068)), 4)
     1.5708
     """
-    dot = min(1.0, abs(float(np.dot(a, b))))
-    return 2.0 * float(np.arccos(dot))
+    return 2.0 * math.acos(min(1.0, abs(exact.dot(a, b))))
 
 
 KEPT = 1e3
@@ -227,7 +228,7 @@ class Kinematics:
             position, orientation = self.tool_pose(current)
             solution = Solution(
                 current,
-                float(np.linalg.norm(position - target[0])),
+                exact.norm(position - target[0]),
                 orientation_distance(orientation, target[1]),
             )
             if best is None or _score(solution) < _score(best) - 1e-5:

@@ -7,11 +7,13 @@ embodiment's, best first) until one is reachable with the arm out of the way.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Generator
 from dataclasses import replace
 
 import numpy as np
 
+from sim import exact
 from sim.embodiment import Embodiment, Step, Unreachable
 from sim.motion import Hold, JointMove, Motion, MotionResult
 from sim.outcome import Outcome, Program, fallen, perform, settle, table_check
@@ -53,8 +55,8 @@ UP = np.array([0.0, 0.0, 1.0])
 def _radial(body: Embodiment) -> tuple[np.ndarray, float]:
     """The horizontal unit vector from the robot to the object, and its angle."""
     x, y, _ = body.world.object_position()
-    angle = float(np.arctan2(y - body.origin[1], x - body.origin[0]))
-    return np.array([np.cos(angle), np.sin(angle), 0.0]), angle
+    angle = math.atan2(y - body.origin[1], x - body.origin[0])
+    return np.array([math.cos(angle), math.sin(angle), 0.0]), angle
 
 
 def _object_half(body: Embodiment) -> float:
@@ -372,7 +374,7 @@ def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:
     def steps(orientation: np.ndarray) -> list[Step]:
         bottom = body.extent(orientation, -UP)
         rotation = np.array(body.client.getMatrixFromQuaternion(orientation)).reshape(3, 3)
-        offset = rotation @ np.array([*body.grasp_point(), 0.0])
+        offset = exact.matmul(rotation, [*body.grasp_point(), 0.0])
         hover = np.array([centre[0] - offset[0], centre[1] - offset[1], top + bottom + CLEARANCE])
         return [
             raise_hand(body, orientation),

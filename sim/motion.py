@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from sim import exact
 from sim.physics import TIMESTEP
 
 if TYPE_CHECKING:
@@ -132,7 +133,7 @@ class JointMove(Motion):
         """Distance (m) of the tool frame from the target, 0 when the move has none."""
         if self.tool_target is None:
             return 0.0
-        return float(np.linalg.norm(body.tool_pose()[0] - self.tool_target[0]))
+        return exact.norm(body.tool_pose()[0] - self.tool_target[0])
 
     def tick(self, body: Embodiment, elapsed: float) -> MotionResult | None:
         if self.until is not None and self.until():

@@ -9,10 +9,12 @@ reason then says what happened to which object (``grasp: lifted 'blue' with 'red
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
 
+from sim import exact
 from sim.outcome import Outcome
 from sim.world import World
 
@@ -82,7 +84,7 @@ class NeighbourWatch:
             return f"lifted {self.world.target_name!r} with {name!r} ({name!r} rose {rose})"
         if _tilt(self.world, before.orientation, now.orientation) > TIPPED:
             return f"the neighbour {name!r} was knocked over"
-        moved = float(np.linalg.norm(now.centre - before.centre))
+        moved = exact.norm(now.centre - before.centre)
         if moved > DISTURBED:
             fell = before.centre[2] - now.centre[2]
             how = f"fell {_cm(fell)}" if fell > DISTURBED else f"was pushed {_cm(moved)}"
@@ -98,4 +100,4 @@ def _tilt(world: World, before: tuple[float, ...], now: tuple[float, ...]) -> fl
     """The angle (rad) between the neighbour's up axis before and now."""
     client = world.client
     up = [np.array(client.getMatrixFromQuaternion(q)).reshape(3, 3)[:, 2] for q in (before, now)]
-    return float(np.arccos(np.clip(up[0] @ up[1], -1.0, 1.0)))
+    return math.acos(min(1.0, max(-1.0, exact.dot(up[0], up[1]))))

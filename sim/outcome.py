@@ -8,8 +8,7 @@ from collections.abc import Generator, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-import numpy as np
-
+from sim import exact
 from sim.motion import Hold, Motion, MotionResult
 from sim.world import ON_TABLE_GAP
 
@@ -80,7 +79,7 @@ def object_speed(world: World) -> float:
     assert world.object is not None and world.target is not None
     linear, angular = world.client.getBaseVelocity(world.object)
     half = max(world.target.extents) / 2
-    return float(max(np.linalg.norm(linear), np.linalg.norm(angular) * half))
+    return max(exact.norm(linear), exact.norm(angular) * half)
 
 
 def settle(world: World) -> Generator[Motion, MotionResult, str | None]:

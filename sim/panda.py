@@ -8,6 +8,7 @@ of :mod:`sim.face` on a panel on a post beside its base, turned to the viewer.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -117,8 +118,8 @@ class Panda(Embodiment):
         height = self.world.scene.table.height
         centre = np.array([BASE[0] - 0.02, BASE[1] + PANEL_SIDE, height + PANEL_HEIGHT])
         towards = np.asarray(self.world.scene.viewer) - centre
-        yaw = float(np.arctan2(towards[1], towards[0]))
-        pitch = float(np.arctan2(towards[2], np.hypot(towards[0], towards[1])))
+        yaw = math.atan2(towards[1], towards[0])
+        pitch = math.atan2(towards[2], math.hypot(towards[0], towards[1]))
         turn = self.client.getQuaternionFromEuler((0.0, -pitch, yaw))
         self.client.createMultiBody(
             baseMass=0,

@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
+from sim import exact
 from sim.manipulation import grasp, release
 from sim.motion import Motion, MotionResult
 from sim.outcome import REST_SPEED, Outcome, Program, object_speed, table_check
@@ -249,7 +250,8 @@ def _sensor_force(body: Embodiment, joint: int) -> np.ndarray:
     client: Any = body.client
     reaction = np.array(client.getJointState(body.body, joint)[2][:3])
     orientation = client.getLinkState(body.body, joint, computeForwardKinematics=True)[5]
-    return np.array(client.getMatrixFromQuaternion(orientation)).reshape(3, 3) @ reaction
+    rotation = np.array(client.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+    return exact.matmul(rotation, reaction)
 
 
 def sensor_joint(body: Embodiment) -> int:

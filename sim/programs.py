@@ -13,6 +13,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from sim import exact
 from sim.embodiment import Embodiment, Step, Unreachable
 from sim.face import EXPRESSIONS
 from sim.manipulation import grasp, pull, push, raise_hand, release
@@ -40,7 +41,7 @@ def stop(body: Embodiment) -> Program:
     start = body.tool_pose()[0]
     hold = Hold("hold the posture", HOLD_TIME)
     yield hold
-    drift = float(np.linalg.norm(body.tool_pose()[0] - start))
+    drift = exact.norm(body.tool_pose()[0] - start)
     measured = {"peak_joint_speed": hold.peak_speed, "hand_drift": drift}
     if hold.peak_speed >= STILL_SPEED:
         joint = body.names[hold.peak_joint]
@@ -139,7 +140,7 @@ def _reach_pose(body: Embodiment, name: str, target: tuple[np.ndarray, np.ndarra
     except Unreachable as error:
         return Outcome(False, str(error))
     failure = yield from perform(moves)
-    error = float(np.linalg.norm(body.tool_pose()[0] - target[0]))
+    error = exact.norm(body.tool_pose()[0] - target[0])
     measured = {"hand_error": error}
     if failure:
         return Outcome(False, failure, measured)

@@ -3,10 +3,12 @@ the object the robot acts on (where it is, whether it rests on the table)."""
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
 
+from sim import exact
 from sim.physics import TIMESTEP, connect, import_pybullet
 from sim.scene import FLOOR, Point, Scene, SceneObject
 
@@ -110,7 +112,7 @@ class World:
     def object_speed(self) -> float:
         """The object's linear speed (m/s)."""
         assert self.object is not None
-        return float(np.linalg.norm(self.client.getBaseVelocity(self.object)[0]))
+        return exact.norm(self.client.getBaseVelocity(self.object)[0])
 
     def object_on_table(self) -> bool:
         """Whether the object lies on the table top (or, stacked, on the surface it started
@@ -133,7 +135,7 @@ class World:
     def distance_from(self, origin: tuple[float, float]) -> float:
         """Horizontal distance of the object's centre from ``origin`` (x, y)."""
         x, y, _ = self.object_position()
-        return float(np.hypot(x - origin[0], y - origin[1]))
+        return math.hypot(x - origin[0], y - origin[1])
 
 
 def _box(
