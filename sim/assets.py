@@ -33,6 +33,7 @@ import numpy as np
 from groundwork import files
 from groundwork.cache import CACHE_VARIABLE as CACHE_VARIABLE  # the variable sim names
 from groundwork.cache import cache_dir
+from sim import exact
 from sim.errors import MissingPackageError, SimError
 
 PREPARATION_VERSION = 6
@@ -164,7 +165,7 @@ def freeze_joints(root: ET.Element, posture: dict[str, float]) -> None:
                 axis_element.get("xyz", "1 0 0") if axis_element is not None else "1 0 0"
             ).split()
         ]
-        rotation = _rotation(rpy) @ _axis_rotation(np.array(axis), posture[name])  # type: ignore[arg-type]
+        rotation = exact.matmul(_rotation(rpy), _axis_rotation(np.array(axis), posture[name]))  # type: ignore[arg-type]
         origin.set("rpy", " ".join(repr(float(v)) for v in _rpy(rotation)))
         joint.set("type", "fixed")
         for tag in ("axis", "limit", "dynamics"):
@@ -177,9 +178,11 @@ def freeze_joints(root: ET.Element, posture: dict[str, float]) -> None:
 
 def _axis_rotation(axis: np.ndarray, angle: float) -> np.ndarray:
     """The rotation by ``angle`` (rad) about unit ``axis`` (Rodrigues' formula)."""
-    x, y, z = axis / np.linalg.norm(axis)
+    x, y, z = axis / exact.norm(axis)
     cross = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-    return np.eye(3) + np.sin(angle) * cross + (1.0 - np.cos(angle)) * cross @ cross
+    return (
+        np.eye(3) + math.sin(angle) * cross + (1.0 - math.cos(angle)) * exact.matmul(cross, cross)
+    )
 
 
 def hull_collisions(root: ET.Element, folder: Path) -> None:
@@ -427,7 +430,7 @@ def graft_hand(body: ET.Element, hand: ET.Element) -> ET.Element:
 
 def _rotation(rpy: tuple[float, float, float]) -> np.ndarray:
     """URDF's roll-pitch-yaw (fixed axes x, y, z) as a rotation matrix."""
-    (cr, cp, cy), (sr, sp, sy) = np.cos(rpy), np.sin(rpy)
+    (cr, cp, cy), (sr, sp, sy) = (math.cos(a) for a in rpy), (math.sin(a) for a in rpy)
     return np.array(
         [
             [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
@@ -455,4 +458,6 @@ Frame = tuple[tuple[float, float, float], tuple[float, float, float]]
 def _compose(first: Frame, second: Frame) -> tuple[np.ndarray, np.ndarray]:
     """Frame ``second`` (given in frame ``first``) in the frame ``first`` is given in."""
     rotation = _rotation(first[1])
-    return np.array(first[0]) + rotation @ np.array(second[0]), rotation @ _rotation(second[1])
+    return np.array(first[0]) + exact.matmul(rotation, second[0]), exact.matmul(
+        rotation, _rotation(second[1])
+    )
