@@ -60,6 +60,29 @@ def norm(v: ArrayLike) -> float:
     return math.sqrt(dot(v, v))
 
 
+def inverse(m: ArrayLike) -> np.ndarray:
+    """The inverse of a small invertible square matrix, by Gauss-Jordan elimination with
+    partial pivoting on Python floats, without LAPACK.
+
+    >>> inverse([[2.0, 0.0], [1.0, 1.0]]).tolist()
+    [[0.5, 0.0], [-0.5, 1.0]]
+    """
+    square = np.asarray(m, dtype=float)
+    n = len(square)
+    rows = [[*map(float, row), *(float(i == j) for j in range(n))] for i, row in enumerate(square)]
+    for column in range(n):
+        pivot = max(range(column, n), key=lambda r: abs(rows[r][column]))
+        assert rows[pivot][column] != 0.0, "a singular matrix"
+        rows[column], rows[pivot] = rows[pivot], rows[column]
+        head = [value / rows[column][column] for value in rows[column]]
+        rows[column] = head
+        for r in range(n):
+            factor = rows[r][column]
+            if r != column and factor != 0.0:
+                rows[r] = [a - factor * b for a, b in zip(rows[r], head, strict=True)]
+    return np.array([row[n:] for row in rows])
+
+
 def least_squares(a: ArrayLike, b: ArrayLike) -> np.ndarray:
     """The least-squares solution of smallest norm of ``a @ x = b`` for a matrix ``a`` of two
     rows: ``a.T`` times the pseudo-inverse of the 2 x 2 matrix ``a @ a.T``, whose eigenvectors

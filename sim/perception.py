@@ -198,13 +198,13 @@ def _capture(body: Embodiment) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     # The base of a body has link index -1: its pixels hold the body id alone.
     segment = np.where(segment >= 0, segment, -1)
     # Back-projection: normalised device coordinates through the inverse camera matrices.
-    to_clip = np.array(projection).reshape(4, 4).T @ np.array(view).reshape(4, 4).T
+    to_clip = exact.matmul(np.array(projection).reshape(4, 4).T, np.array(view).reshape(4, 4).T)
     u = (2.0 * (np.arange(width) + 0.5) / width) - 1.0
     v = 1.0 - (2.0 * (np.arange(height) + 0.5) / height)
     grid_u, grid_v = np.meshgrid(u, v)
     z = 2.0 * np.reshape(np.asarray(depth, dtype=np.float64), (height, width)) - 1.0
     clip = np.stack([grid_u, grid_v, z, np.ones_like(z)], axis=-1)
-    world = clip @ np.linalg.inv(to_clip).T
+    world = exact.matmul(clip, exact.inverse(to_clip).T)
     return rgb, world[..., :3] / world[..., 3:], segment
 
 
