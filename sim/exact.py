@@ -5,17 +5,20 @@ thousands of steps, into a grasp that holds or slips, so an episode is only repr
 across machines if every number computed on its way is. Two things in numpy are not:
 
 - its float64 transcendental ufuncs (``arccos``, ``arctan2``, ``exp``, ``power``, ...) are
-  dispatched at run time to SIMD versions (AVX-512 with SVML, AVX2, the baseline), whose
-  results differ in the last bits; scalars go the same way. The episode path calls
-  :mod:`math` on Python floats instead (the C library's functions, the same on every x86-64);
+  dispatched at run time to SIMD versions (AVX-512 with SVML, AVX2, the baseline) whose
+  results differ in the last bits, scalars included. The episode path calls :mod:`math` on
+  Python floats instead: the C library's functions, which PyBullet calls as well;
 - ``@``, ``numpy.dot``, ``numpy.linalg.norm``, ``lstsq`` and ``inv`` call OpenBLAS/LAPACK,
-  whose kernels are chosen for the CPU (Haswell, SkylakeX, ...) and sum in different orders,
-  with or without fused multiply-adds. The products below are elementwise products summed in
-  a fixed order; elementwise ``*``, ``+`` and ``sqrt`` are correctly rounded on every CPU.
+  whose kernels are chosen for the CPU (Haswell, SkylakeX, ...) and sum in other orders, with
+  or without fused multiply-adds. The products below are elementwise products summed in a
+  fixed order, the solves are done on Python floats; elementwise ``*``, ``+``, ``/`` and
+  ``sqrt`` are correctly rounded on every CPU.
 
-PyBullet itself is compiled for generic x86-64 and gives the same steps everywhere.
-``tests/sim/test_portable.py`` runs an episode with numpy's AVX-512 dispatch on and off and
-requires the very same trajectory.
+What is left is the C library's: glibc's libm takes other code paths (other last bits) on a
+CPU without AVX2 and FMA, in PyBullet as in :mod:`math`, so episodes are the same on every
+x86-64-v3 CPU (Intel since Haswell, AMD since Zen) for the same glibc, numpy and PyBullet.
+``tests/sim/test_portable.py`` runs an episode with numpy's AVX-512 versions and OpenBLAS's
+kernels for this CPU, and without, and requires the very same trajectory.
 """
 
 from __future__ import annotations
