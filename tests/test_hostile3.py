@@ -112,8 +112,11 @@ def test_a_config_files_huge_record_every_is_refused_where_it_is_written(runner,
 
 # -- one command line --------------------------------------------------------------------------
 
-SHOWN_ONLY = {"--depth", "--primitives-limit", "--levels", "--max-length"}
-"""Whole-number options that only cap what is shown or kept: any size costs no work."""
+SHOWN_ONLY = {
+    "--depth", "--primitives-limit", "--levels", "--max-length", "--forgetting-every",
+}
+"""Whole-number options that only cap what is shown or kept, or how seldom something is
+measured: any size costs no work."""
 
 
 def test_every_count_option_is_one_bounded_type():

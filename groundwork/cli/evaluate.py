@@ -22,7 +22,7 @@ from groundwork.cli.common import (
     paths_argument,
     quiet_option,
 )
-from groundwork.cli.options import MAX_SEEDS, MAX_WORKERS, count
+from groundwork.cli.options import MAX_CLUTTER, MAX_SEEDS, MAX_WORKERS, count
 from groundwork.cli.robot import robot_option
 
 
@@ -45,7 +45,7 @@ from groundwork.cli.robot import robot_option
 @click.option("--words", help="Comma-separated words to evaluate [default: every word].")
 @click.option(
     "--clutter",
-    type=click.IntRange(min=0),
+    type=count(MAX_CLUTTER, minimum=0),
     default=0,
     show_default=True,
     help="Also run every seed's scene with N more objects around the object (seeded), its"

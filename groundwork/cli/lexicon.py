@@ -15,7 +15,7 @@ from kb.errors import UsageError
 from kb.expansion import MAX_EXPANSION
 from kb.formats import github_annotation, to_sarif
 from kb.load import load, read
-from kb.source import MAX_WORDS
+from kb.source import MAX_FILE_BYTES, MAX_WORDS
 from kb.starter import write_starter
 from sim.names import MOTOR_PROGRAM_NAMES
 
@@ -74,7 +74,7 @@ def _load(paths: tuple[Path, ...], no_motors: bool) -> KnowledgeBase:
 )
 @click.option(
     "--max-words",
-    type=click.IntRange(min=1),
+    type=count(MAX_FILE_BYTES),  # a file holds no more words than bytes
     default=MAX_WORDS,
     show_default=True,
     help="The most words a section or a description of one file may hold.",

@@ -23,6 +23,10 @@ MAX_SEEDS = 100_000
 MAX_WORKERS = 1024
 """The most worker processes one command starts."""
 
+MAX_CLUTTER = 30
+"""The most objects ``kb evaluate --clutter`` adds around the object (the region they are
+drawn from holds about a dozen: more are refused with "no room on the table")."""
+
 
 class Count(click.IntRange):
     """A whole number in the digits 0-9, from ``min`` to ``max`` (Python's ``int`` also reads
