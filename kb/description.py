@@ -28,7 +28,11 @@ class DescriptionReader:
     ) -> tuple[tuple[str, ...], tuple[int, ...], tuple[int, ...]] | None:
         """The words of a description, their lines and their columns; None after saying why not."""
         owner = key_node.value
-        if isinstance(node, Scalar) and node.value.count(CONNECTIVE) >= self.max_words:
+        if (  # each connective takes 3 characters: only a long text can hold too many
+            isinstance(node, Scalar)
+            and len(node.value) >= 3 * self.max_words
+            and node.value.count(CONNECTIVE) >= self.max_words
+        ):
             self.report(
                 "E014",
                 node,
