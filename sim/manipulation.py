@@ -15,7 +15,7 @@ import numpy as np
 
 from sim import exact
 from sim.embodiment import Embodiment, Step, Unreachable
-from sim.motion import Hold, JointMove, Motion, MotionResult
+from sim.motion import SETTLED_SPEED, Hold, JointMove, Motion, MotionResult
 from sim.outcome import Outcome, Program, fallen, perform, settle, table_check
 from sim.preshape import known_object
 from sim.world import ON_TABLE_GAP
@@ -39,6 +39,11 @@ LIFT = 0.05
 """m GRASP lifts the object; it must rise with the hand by 80 % of that."""
 WEIGH_TIME = 0.25
 """s GRASP holds the lifted object still, averaging the force the hand bears."""
+SETTLE_LIMIT = 0.5
+"""s GRASP then waits at most for the grip to settle: it ends once every joint is still (below
+``SETTLED_SPEED`` over a window), as an arm move does, so that the STOP after it does not
+measure the fingers still closing on the object (they settled 0.01 rad in STOP's first 0.25 s,
+and STOP failed on a firmly held cube). A grip still moving after it is STOP's to judge."""
 DESCENT_SPEED = 0.3
 """rad/s: the peak joint speed of GRASP's descent onto the object (a guarded move): at the
 arm's full speed the hand met the object with a knock that set a ball rolling out of it."""
@@ -339,11 +344,16 @@ def _lift(body: Embodiment) -> Program:
 
 class Weighing(Hold):
     """Hold the lifted object still for ``WEIGH_TIME`` and average the hand's load on it (the
-    contacts' forces fluctuate from step to step): ``load`` (N), its weight when held."""
+    contacts' forces fluctuate from step to step): ``load`` (N), its weight when held; then
+    until the grip has settled (at most ``SETTLE_LIMIT``)."""
 
     def __init__(self) -> None:
         super().__init__("weigh the object in the hand", WEIGH_TIME)
         self.samples: list[float] = []
+
+    @property
+    def timeout(self) -> float:
+        return WEIGH_TIME + SETTLE_LIMIT
 
     @property
     def load(self) -> float:
@@ -351,7 +361,9 @@ class Weighing(Hold):
 
     def tick(self, body: Embodiment, elapsed: float) -> MotionResult | None:
         self.samples.append(body.hand_load())
-        return super().tick(body, elapsed)
+        if super().tick(body, elapsed) is None:
+            return None
+        return MotionResult(True) if self.speed < SETTLED_SPEED else None
 
 
 def _take_hold(body: Embodiment) -> Generator[Motion, MotionResult, str | None]:

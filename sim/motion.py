@@ -179,6 +179,8 @@ class Hold(Motion):
         self.until = until
         self.peak_speed = 0.0
         self.peak_joint = 0
+        self.speed = 0.0
+        """The fastest any joint moves over the latest window (rad/s)."""
         self._positions: deque[tuple[float, np.ndarray]] = deque()
 
     @property
@@ -201,6 +203,7 @@ class Hold(Motion):
             return
         speeds = np.abs(positions - window[0][1]) / max(span, STILL_WINDOW)
         fastest = int(speeds.argmax())
+        self.speed = float(speeds[fastest])
         if speeds[fastest] > self.peak_speed:
             self.peak_speed, self.peak_joint = float(speeds[fastest]), fastest
 

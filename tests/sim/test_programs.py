@@ -18,16 +18,6 @@ from sim import (
 SEEDS = (0, 1, 2, 3, 4)
 WORDS = kb.load().names  # the paper's 14 words
 
-KNOWN_FAILURES = {
-    ("PICK", 1, "icub"): (
-        "pull",
-        "pull: the object was pushed out of the hand at t = 13.39 s during PULL",
-    ),
-}
-"""(word, seed, robot) -> the one (action, reason) that fails: the words achieve 98 % or so
-(docs/robot.md), and these seeds are among the few that do not; the test says so, and fails
-when they fail otherwise or not at all. The same on any x86-64 CPU with FMA (sim.exact)."""
-
 
 def _failures(episode):
     return [(a.name, a.reason) for a in episode.actions if not a.achieved]
@@ -61,10 +51,6 @@ def test_every_word_of_the_paper_runs_with_every_outcome_achieved(word, word_pla
 @pytest.mark.parametrize("word", WORDS)
 def test_every_word_runs_for_five_seeds_on_both_robots(word, seed, robot, word_plans):
     episode = simulate(word_plans[word], RunOptions(seed=seed, robot=robot))
-    known = KNOWN_FAILURES.get((word, seed, robot))
-    if known is not None:
-        assert _failures(episode) == [(known[0], known[1])], _failures(episode)
-        return
     assert episode.achieved, _failures(episode)
 
 
