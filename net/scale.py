@@ -30,12 +30,12 @@ import torch
 
 from kb.knowledge import KnowledgeBase
 from net.config import TrainingConfig
-from net.curriculum import through_levels
+from net.curriculum import Told, through_levels
 from net.scale_measures import Fidelity, discriminability, symbolic_sets, unpacked
 from net.transfer import transfer_targets
 
 PROBE = 256
-"""Words of a level sampled for discriminability and, at the end, for forgetting."""
+"""Words of a level sampled for discriminability and for the forgetting curve."""
 POOL = 1000
 """Other words' symbolic sets a word's own is ranked among (sampled from the words learned)."""
 THREADS = 1
@@ -305,10 +305,6 @@ def remeasured(learner: Learner, tables: Tables, judged: Judged, name: str) -> N
             ),
         }
     )
-
-
-Told = Callable[[int, float], None]
-"""Told after each level: its index and the seconds it took (both networks)."""
 
 
 @dataclass

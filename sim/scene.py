@@ -36,6 +36,7 @@ given twice is an error, and every problem is reported at once.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from graphlib import CycleError, TopologicalSorter
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -307,22 +308,15 @@ class Scene(_Frozen):
 def _stacking_order(objects: Sequence[SceneObject]) -> list[SceneObject]:
     """The objects, each after the one it rests on; a ``ValueError`` for a cycle of ``on:``."""
     by_name = {spec.name: spec for spec in objects}
-    done: dict[str | None, SceneObject] = {}
-    for spec in objects:
-        chain: list[SceneObject] = []
-        current: SceneObject | None = spec
-        while current is not None and current.name not in done:
-            if current in chain:
-                loop = [*(c.name for c in chain[chain.index(current) :]), current.name]
-                raise ValueError(
-                    f"the objects rest on each other in a circle: {' on '.join(map(str, loop))}"
-                    " (one of them must rest on the table or the floor)"
-                )
-            chain.append(current)
-            current = by_name.get(current.on) if current.on not in (None, FLOOR) else None
-        for link in reversed(chain):
-            done[link.name] = link
-    return list(done.values())
+    supports = {spec.name: [spec.on] if spec.on in by_name else [] for spec in objects}
+    try:
+        return [by_name[name] for name in TopologicalSorter(supports).static_order()]
+    except CycleError as error:  # its path runs from support to what rests on it
+        loop = reversed(error.args[1])
+        raise ValueError(
+            f"the objects rest on each other in a circle: {' on '.join(map(str, loop))}"
+            " (one of them must rest on the table or the floor)"
+        ) from None
 
 
 def load_scene(path: Path) -> Scene:
