@@ -516,19 +516,26 @@ def markdown(evaluation: Evaluation) -> str:
         lines.append(
             f"| {level.level} | {' '.join(level.words)} | {level.word_rate} | {programs} |"
         )
-    failures = [(word.name, reason, count) for word in evaluation.words
-                for reason, count in word.failures.items()]  # fmt: skip
-    lines += ["", "## Failures", ""]
-    if not failures:
-        lines.append("None: every outcome was achieved in every episode.")
-    for name, reason, count in failures:
-        lines.append(f"- {name}: {reason} ({count}x)")
+    lines += _failures_section(
+        "## Failures", "every episode", [(word.name, word.failures) for word in evaluation.words]
+    )
     if crowded:
-        lines += ["", f"## Failures with {crowded} more objects", ""]
-        cluttered = [(word.name, reason, count) for word in evaluation.words
-                     for reason, count in word.cluttered_failures.items()]  # fmt: skip
-        if not cluttered:
-            lines.append("None: every outcome was achieved in every cluttered episode.")
-        for name, reason, count in cluttered:
-            lines.append(f"- {name}: {reason} ({count}x)")
+        lines += _failures_section(
+            f"## Failures with {crowded} more objects",
+            "every cluttered episode",
+            [(word.name, word.cluttered_failures) for word in evaluation.words],
+        )
     return "\n".join(lines) + "\n"
+
+
+def _failures_section(
+    heading: str, episodes: str, failures: Sequence[tuple[str, dict[str, int]]]
+) -> list[str]:
+    """A report section listing each word's failure reasons with their counts."""
+    lines = ["", heading, ""]
+    counted = [(name, reason, count) for name, reasons in failures
+               for reason, count in reasons.items()]  # fmt: skip
+    if not counted:
+        lines.append(f"None: every outcome was achieved in {episodes}.")
+    lines += [f"- {name}: {reason} ({count}x)" for name, reason, count in counted]
+    return lines
