@@ -7,9 +7,12 @@
 Each lexicon has a tenth of its words as primitives and the rest spread over ``--depth``
 levels; a word at level k names one word of level k - 1 and 1-4 more, mostly primitives
 (descriptions of 2-5 words). Reported per size: the time of each phase of ``kb validate``
-(read, parse, models, graph, checks) beside the floor measured in the same run, the bare
-libyaml compose of the same file (``yaml.compose`` with ``CSafeLoader``, the cyclic collector
-paused as ``kb`` pauses it); loading, the levels, and every word's expansion size and primitive
+(read, parse, models, graph, checks) beside the floor measured in the same minutes, the bare
+libyaml compose of the same file (``yaml.compose`` with ``CSafeLoader``, the text read first,
+the cyclic collector paused as ``kb`` pauses it). Each is timed as a user meets it, in a fresh
+process that reads the file once (``kb validate`` is one read a process; reads repeated in one
+process run slower, on a heap the ones before left fragmented), the two in turn, the best
+of ``--repeat`` runs of each; loading, the levels, and every word's expansion size and primitive
 set (bottom-up from the DAG); the peak memory of ``kb validate`` in a fresh process beside the
 file's size; then the same lexicon with ``--errors`` mistakes sprinkled in, all of which must be
 reported. Last, the doubling lexicon (X1: X0 and X0, ..., X60: X59 and X59): the peak memory
@@ -30,7 +33,7 @@ memory a small multiple of the file.
 from __future__ import annotations
 
 import argparse
-import gc
+import json
 import random
 import subprocess
 import sys
@@ -38,8 +41,6 @@ import tempfile
 import time
 from collections import Counter
 from pathlib import Path
-
-import yaml
 
 import kb
 from kb.source import MAX_WORDS
@@ -153,18 +154,36 @@ def sprinkle(
     return "\n".join(lines) + "\n", Counter(EXPECTED_CODE[kind] for kind in kinds)
 
 
-def compose_floor(path: Path) -> float:
-    """Seconds of the bare libyaml compose of the file (text read first, collector paused)."""
-    text = path.read_text(encoding="utf-8")
-    gc.disable()
-    try:
-        start = time.perf_counter()
-        root = yaml.compose(text, Loader=yaml.CSafeLoader)
-        elapsed = time.perf_counter() - start
-        del root  # freeing the tree is not part of composing it
-        return elapsed
-    finally:
-        gc.enable()
+_FLOOR = """
+import gc, json, sys, time
+import yaml
+text = open(sys.argv[1], encoding="utf-8").read()
+gc.disable()
+start = time.perf_counter()
+root = yaml.compose(text, Loader=yaml.CSafeLoader)
+print(json.dumps({"seconds": time.perf_counter() - start}))
+"""
+"""The floor: the bare libyaml compose of the file, its text read first, the collector paused."""
+
+_VALIDATE = """
+import json, sys, time
+import kb
+from sim.names import MOTOR_PROGRAM_NAMES
+start = time.perf_counter()
+reading = kb.read([sys.argv[1]], motors=MOTOR_PROGRAM_NAMES)
+elapsed = time.perf_counter() - start
+assert reading.report.ok, reading.report.summary()
+print(json.dumps({"seconds": elapsed, "phases": reading.seconds}))
+"""
+"""What ``kb validate`` does with the file, reading it included, the imports left out."""
+
+
+def fresh(program: str, path: Path) -> dict:
+    """What ``program`` prints (JSON) run on ``path`` in a fresh process."""
+    run = subprocess.run(
+        [sys.executable, "-c", program, str(path)], capture_output=True, text=True, check=True
+    )
+    return json.loads(run.stdout)
 
 
 def peak_memory(*arguments: str) -> int:
@@ -176,19 +195,16 @@ def peak_memory(*arguments: str) -> int:
 
 
 def measure(path: Path, repeat: int) -> dict[str, float]:
-    """The figures of one lexicon; the floor and validate are the best of ``repeat`` runs,
-    taken in turn (on a loaded machine the best run is the one least disturbed)."""
+    """The figures of one lexicon; the floor and validate are the best of ``repeat`` fresh
+    processes each, taken in turn (on a loaded machine the best run is the one least
+    disturbed)."""
     figures: dict[str, float] = {"compose floor": float("inf"), "validate": float("inf")}
     for _ in range(repeat):
-        figures["compose floor"] = min(figures["compose floor"], compose_floor(path))
-        start = time.perf_counter()
-        reading = kb.read([path], motors=MOTOR_PROGRAM_NAMES)
-        elapsed = time.perf_counter() - start
-        if elapsed < figures["validate"]:
-            figures["validate"] = elapsed
-            figures.update({f"validate.{phase}": s for phase, s in reading.seconds.items()})
-        assert reading.report.ok, reading.report.summary()
-        del reading  # freed before the next run starts, not inside its timing
+        figures["compose floor"] = min(figures["compose floor"], fresh(_FLOOR, path)["seconds"])
+        run = fresh(_VALIDATE, path)
+        if run["seconds"] < figures["validate"]:
+            figures["validate"] = run["seconds"]
+            figures.update({f"validate.{phase}": s for phase, s in run["phases"].items()})
 
     start = time.perf_counter()
     base = kb.load([path], motors=MOTOR_PROGRAM_NAMES)

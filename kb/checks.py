@@ -57,12 +57,21 @@ class Draft:
         """Every name some description uses."""
         return frozenset(chain.from_iterable(word.description for word in self.words))
 
+    @cached_property
+    def primitives(self) -> list[Word]:
+        """The primitives among ``words``, in declaration order."""
+        return [word for word in self.words if word.kind is _PRIMITIVE]
+
 
 Check = Callable[[Draft], Iterator[Diagnostic]]
+
+_PRIMITIVE = WordKind.PRIMITIVE
 
 
 def duplicate_words(draft: Draft) -> Iterator[Diagnostic]:
     """E005 and E006: a name defined a second time, as the same kind or as the other kind."""
+    if len(draft.first) == len(draft.words):  # each name once
+        return
     for word in draft.words:
         first = draft.first[word.name]
         if first is word:
@@ -250,14 +259,12 @@ def motor_programs(draft: Draft) -> Iterator[Diagnostic]:
         unknown = list(
             dict.fromkeys(
                 word.motor
-                for word in draft.words
-                if word.is_primitive and word.motor is not None and word.motor not in draft.motors
+                for word in draft.primitives
+                if word.motor is not None and word.motor not in draft.motors
             )
         )
         guesses = dict(zip(unknown, closest_many(unknown, known), strict=True))
-    for word in draft.words:
-        if not word.is_primitive:
-            continue
+    for word in draft.primitives:
         if word.motor is None:
             if draft.require_motors:
                 yield Diagnostic(
@@ -303,10 +310,10 @@ def unused_primitives(draft: Draft) -> Iterator[Diagnostic]:
     Only when the lexicon has defined words and every entry parsed: a description with an
     error would otherwise make its primitives look unused.
     """
-    if draft.incomplete or all(w.is_primitive for w in draft.words):
+    if draft.incomplete or len(draft.primitives) == len(draft.words):
         return
-    for word in draft.words:
-        if word.is_primitive and draft.first[word.name] is word and word.name not in draft.used:
+    for word in draft.primitives:
+        if draft.first[word.name] is word and word.name not in draft.used:
             yield Diagnostic(
                 code="W102",
                 position=word.position,

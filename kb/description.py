@@ -11,6 +11,7 @@ CONNECTIVE = "and"
 
 _TOKEN = re.compile(r"\S+")
 _PLAIN_DESCRIPTION = re.compile(r"[A-Z][A-Z0-9_]*(?: and [A-Z][A-Z0-9_]*)*")
+_QUOTES = frozenset("'\"")
 
 
 class DescriptionReader:
@@ -19,6 +20,8 @@ class DescriptionReader:
 
     file: str
     max_words: int
+    too_long: int
+    """``3 * max_words`` characters: a shorter description cannot hold too many words."""
 
     def report(self, code: str, node: Node | Position, message: str, hint: str = "") -> None:
         raise NotImplementedError
@@ -28,31 +31,27 @@ class DescriptionReader:
     ) -> tuple[tuple[str, ...], tuple[int, ...], tuple[int, ...]] | None:
         """The words of a description, their lines and their columns; None after saying why not."""
         owner = key_node.value
-        if (  # each connective takes 3 characters: only a long text can hold too many
-            isinstance(node, Scalar)
-            and len(node.value) >= 3 * self.max_words
-            and node.value.count(CONNECTIVE) >= self.max_words
-        ):
-            self.report(
-                "E014",
-                node,
-                f"the description of {owner} has more than the {self.max_words:,} words a "
-                "description may hold",
-                "describe it by fewer words, or raise the limit: kb validate --max-words N",
-            )
-            return None
-        if (
-            isinstance(node, Scalar)
-            and node.line == node.end_line
-            and _PLAIN_DESCRIPTION.fullmatch(node.value)
-        ):  # the common case, fast: every word is a name, positions by arithmetic
-            words = tuple(node.value.split(" and "))
-            column = node.column + (1 if node.style in ('"', "'") else 0)
-            columns = []
-            for word in words:
-                columns.append(column)
-                column += len(word) + 5
-            return words, (node.line,) * len(words), tuple(columns)
+        if type(node) is Scalar:  # the common case first, fast (one attribute read each)
+            value = node.value
+            if len(value) >= self.too_long and value.count(CONNECTIVE) >= self.max_words:
+                self.report(  # each connective takes 3 characters: only a long text has too many
+                    "E014",
+                    node,
+                    f"the description of {owner} has more than the {self.max_words:,} words a "
+                    "description may hold",
+                    "describe it by fewer words, or raise the limit: kb validate --max-words N",
+                )
+                return None
+            line = node.line
+            if line == node.end_line and _PLAIN_DESCRIPTION.fullmatch(value):
+                # every word is a name: positions by arithmetic
+                words = value.split(" and ")
+                column = node.column + (1 if node.style in _QUOTES else 0)
+                columns = []
+                for word in words:
+                    columns.append(column)
+                    column += len(word) + 5
+                return tuple(words), (line,) * len(words), tuple(columns)
         if isinstance(node, Scalar):
             if node.is_null or not node.value.strip():
                 return self.empty_description(owner, key_node if node.is_null else node)

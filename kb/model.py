@@ -10,7 +10,7 @@ from enum import StrEnum
 from functools import cached_property
 from typing import Annotated
 
-from pydantic import BaseModel, ConfigDict, Field, StringConstraints, TypeAdapter
+from pydantic import BaseModel, ConfigDict, Field, SkipValidation, StringConstraints, TypeAdapter
 from pydantic.dataclasses import dataclass as pydantic_dataclass
 
 NAME_PATTERN = r"^[A-Z][A-Z0-9_]*$"
@@ -80,15 +80,17 @@ class Word:
     description: tuple[WordName, ...] = ()
     """The words a defined word is made of, in the order they run on the robot."""
     gloss: str | None = None
-    file: str
+    # Where the word is written: the reader's own figures, not what a user wrote, so not
+    # validated again (a tenth of the validation, which a big lexicon feels).
+    file: SkipValidation[str]
     """The file the word is written in."""
-    line: int
+    line: SkipValidation[int]
     """The line of the word's name (1-based)."""
-    column: int
+    column: SkipValidation[int]
     """The column of the word's name (1-based)."""
-    description_lines: tuple[int, ...] = ()
+    description_lines: SkipValidation[tuple[int, ...]] = ()
     """The line of each description word, in the word's file (empty if not known)."""
-    description_columns: tuple[int, ...] = ()
+    description_columns: SkipValidation[tuple[int, ...]] = ()
     """The column of each description word (two flat tuples: a big lexicon has millions)."""
 
     @property

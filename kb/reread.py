@@ -178,9 +178,7 @@ def _read_entries(
     lines = [key.line for key, _ in root.items]
     names = declared_names(root)
     walker.problems(problems)
-    read = walker.primitive if section.name == "primitives" else walker.defined
-    for key, value in walker.section_entries(root, section.name):
-        read(key, value)
+    walker.read_section(root, section.name)
     walker.parsed.words.extend(walker.words())
     return walker.parsed, lines, names
 

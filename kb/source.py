@@ -209,7 +209,7 @@ def parse_text(
     walker = Walker(shown_as, max_words)
     parsed = walker.walk(text, phases or Phases(), outline)
     parsed.diagnostics.extend(_hidden_breaks(text, shown_as))
-    if walker.sections is not None and "\r" not in text and not HIDDEN_BREAK.search(text):
+    if walker.sections is not None and "\r" not in text and not _has_hidden_breaks(text):
         parsed.outline = Outline(walker.line_count, walker.sections)
     return parsed
 
@@ -219,8 +219,16 @@ HIDDEN_BREAK = re.compile("[\u2028\u2029\x85]")
 a character of the line."""
 
 
+def _has_hidden_breaks(text: str) -> bool:
+    """Whether the text holds a character of ``HIDDEN_BREAK``: told at once for ASCII text
+    (which Python marks as such), one search of the text otherwise."""
+    return not text.isascii() and HIDDEN_BREAK.search(text) is not None
+
+
 def _hidden_breaks(text: str, shown_as: str) -> Iterator[Diagnostic]:
-    """W104 at every character of ``HIDDEN_BREAK`` (none in almost every file: one search)."""
+    """W104 at every character of ``HIDDEN_BREAK`` (none in almost every file)."""
+    if not _has_hidden_breaks(text):
+        return
     line, counted = 1, 0  # the line of offset ``counted``, carried from match to match
     for match in HIDDEN_BREAK.finditer(text):
         line += text.count("\n", counted, match.start())
@@ -241,6 +249,7 @@ class Walker(DescriptionReader):
     def __init__(self, shown_as: str, max_words: int = MAX_WORDS) -> None:
         self.file = shown_as
         self.max_words = max_words
+        self.too_long = 3 * max_words
         self.parsed = ParsedFile(Source(path=shown_as))
         self.rows: list[dict[str, object]] = []
         """The fields of each word read, validated into ``Word`` models at the end in one call."""
@@ -352,13 +361,7 @@ class Walker(DescriptionReader):
         for section, node in sorted(sections, key=lambda item: (item[1].line, item[1].column)):
             if self.sections is not None:
                 self.outline(section, node, top_lines)
-            entries = self.section_entries(node, section)
-            if isinstance(node, Mapping):
-                node.items = []
-            entries.reverse()
-            read = self.primitive if section == "primitives" else self.defined
-            while entries:
-                read(*entries.pop())
+            self.read_section(node, section)
         if not self.parsed.declared and not self.parsed.diagnostics:
             self.report(
                 "W103",
@@ -423,10 +426,11 @@ class Walker(DescriptionReader):
         self.report("E002", node, f"{key!r} must be text, not {shape(node)}")
         return None
 
-    def section_entries(self, node: Node, section: str) -> list[tuple[Scalar, Node]]:
-        """The (name, value) pairs of a ``primitives:`` or ``words:`` section."""
+    def read_section(self, node: Node, section: str) -> None:
+        """Read the entries of a ``primitives:`` or ``words:`` section, in order; the walker
+        owns the mapping: its items are taken from it, and each entry let go once read."""
         if isinstance(node, Refused) or (isinstance(node, Scalar) and node.is_null):
-            return []
+            return
         if not isinstance(node, Mapping):
             self.report(
                 "E002",
@@ -434,23 +438,24 @@ class Walker(DescriptionReader):
                 f"'{section}:' must be a mapping of words, not {shape(node)}",
                 f"write one word a line, indented: {_SHORT_FORMS[section]}",
             )
-            return []
-        entries = []
-        for key_node, value in node.items:
+            return
+        read = self.primitive if section == "primitives" else self.defined
+        entries, node.items = node.items, []
+        entries.reverse()
+        while entries:
+            key_node, value = entries.pop()
             if not isinstance(key_node, Scalar):
                 if not isinstance(key_node, Refused):
                     self.report("E002", key_node, f"a word in '{section}:' must be a plain name")
-                continue
-            if key_node.value == "<<":
+            elif key_node.value == "<<":
                 self.report(
                     "E003",
                     key_node,
                     "YAML merge keys ('<<') are not supported in a lexicon",
                     "write each word out under its section",
                 )
-                continue
-            entries.append((key_node, value))
-        return entries
+            else:
+                read(key_node, value)
 
     def mapping_fields(
         self, node: Mapping, allowed: tuple[str, ...], where: str
