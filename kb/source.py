@@ -55,8 +55,9 @@ MAX_WORDS = 1_000_000
 the file is refused (E014) when it holds more, before the rest of it is built.
 (benchmarks/bench_kb.py --huge 60)"""
 
-ROWS_PER_BATCH = 4096
-"""Words validated into models in one call (few enough that their field dicts stay small)."""
+ROWS_PER_BATCH = 1024
+"""Words validated into models in one call: few enough that their field dicts (about 700 KB)
+stay in a core's cache between being made and being validated."""
 
 MAX_FILE_BYTES = 64 * 2**20
 """A lexicon file larger than this is refused before it is read (a 100,000-word lexicon is
