@@ -41,7 +41,7 @@ def closest_many(queries: Sequence[str], choices: Sequence[str]) -> list[str | N
     >>> closest_many(["GRAPS", "STPO", "QQQQQQ"], ["PUSH", "GRASP", "STOP", "STEP"])
     ['GRASP', 'STOP', None]
     """
-    if not choices:
+    if not queries or not choices:  # nothing imported for nothing to suggest
         return [None] * len(queries)
     try:
         import numpy  # noqa: F401

@@ -128,6 +128,26 @@ def test_help_and_validate_import_neither_torch_nor_pybullet():
     assert result.stdout.strip().splitlines()[-1] == "[]"
 
 
+def test_validating_a_clean_lexicon_imports_no_suggestion_or_graph_library():
+    """A clean lexicon needs no did-you-mean and no graph: validate stays its 0.2 s process."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from groundwork.cli import cli\n"
+        "try:\n"
+        "    cli.main(['validate'], standalone_mode=False)\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "print(sorted(m for m in ('numpy', 'rapidfuzz', 'networkx') if m in sys.modules))\n"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    )
+    assert result.stdout.strip().splitlines() == ["1 file, 14 words: no problems", "[]"]
+
+
 def test_every_cli_hint_names_an_error_class_that_exists():
     import importlib
 
