@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING
 
 from groundwork.app.robot import plan_word
 from groundwork.errors import MissingPackageError, UsageError
+from groundwork.listing import counted
 from kb.knowledge import KnowledgeBase
 
 if TYPE_CHECKING:
@@ -319,13 +320,13 @@ def _normalised(reason: str) -> str:
 
 
 def _failures(motors: Sequence[str], results: Sequence[Result]) -> dict[str, int]:
-    counted: Counter[str] = Counter()
+    reasons: Counter[str] = Counter()
     for result in results:
         for motor, achieved, reason in zip(motors, result.achieved, result.reasons, strict=True):
             if not achieved:
                 reason = _normalised(reason)
-                counted[reason if reason.startswith(f"{motor}:") else f"{motor}: {reason}"] += 1
-    return dict(sorted(counted.items(), key=lambda item: (-item[1], item[0])))
+                reasons[reason if reason.startswith(f"{motor}:") else f"{motor}: {reason}"] += 1
+    return dict(sorted(reasons.items(), key=lambda item: (-item[1], item[0])))
 
 
 def _word_report(
@@ -491,10 +492,11 @@ def markdown(evaluation: Evaluation) -> str:
     if crowded:
         lines.insert(
             -1,
-            f"Beside each word's rate, its rate in the same scenes with {crowded} more objects"
-            " around the object (--clutter), judged on them too.",
+            f"Beside each word's rate, its rate in the same scenes with "
+            f"{counted(crowded, 'more object', 'more objects')} around the object (--clutter), "
+            "judged on them too.",
         )
-    extra = f" with {crowded} more objects |" if crowded else ""
+    extra = f" with {counted(crowded, 'more object', 'more objects')} |" if crowded else ""
     lines += [
         f"| word | level | plan | word achieved |{extra} each motor program |",
         "| --- " * (5 + bool(crowded)) + "|",
@@ -521,7 +523,7 @@ def markdown(evaluation: Evaluation) -> str:
     )
     if crowded:
         lines += _failures_section(
-            f"## Failures with {crowded} more objects",
+            f"## Failures with {counted(crowded, 'more object', 'more objects')}",
             "every cluttered episode",
             [(word.name, word.cluttered_failures) for word in evaluation.words],
         )
@@ -533,9 +535,9 @@ def _failures_section(
 ) -> list[str]:
     """A report section listing each word's failure reasons with their counts."""
     lines = ["", heading, ""]
-    counted = [(name, reason, count) for name, reasons in failures
-               for reason, count in reasons.items()]  # fmt: skip
-    if not counted:
+    listed = [(name, reason, count) for name, reasons in failures
+              for reason, count in reasons.items()]  # fmt: skip
+    if not listed:
         lines.append(f"None: every outcome was achieved in {episodes}.")
-    lines += [f"- {name}: {reason} ({count}x)" for name, reason, count in counted]
+    lines += [f"- {name}: {reason} ({count}x)" for name, reason, count in listed]
     return lines

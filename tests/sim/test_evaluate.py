@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import kb
-from groundwork.app.evaluate import Job, Rate, evaluate, run_jobs
+from groundwork.app.evaluate import Job, Rate, evaluate, markdown, run_jobs
 from groundwork.cli import cli
 from groundwork.errors import InputError, MissingPackageError, UsageError
 from sim import RunOptions, Scene, SceneObject, Simulator, Table, assets, simulate
@@ -166,3 +166,8 @@ def test_kb_evaluate_clutter_reports_each_word_s_rate_beside_the_single_object_r
 def test_a_clutter_with_no_room_on_the_table_is_refused():
     with pytest.raises(UsageError, match="no room on the table for 80 more objects"):
         evaluate(kb.load(), words=["SMILE"], seeds=1, clutter=80)
+
+
+def test_one_more_object_is_said_in_the_singular():
+    report = markdown(evaluate(kb.load(), words=["SMILE"], seeds=1, workers=1, clutter=1))
+    assert "with 1 more object |" in report and "## Failures with 1 more object\n" in report
