@@ -33,18 +33,23 @@ def _kernel(n: int = 40) -> str:
     return "\n".join(["words:", *lines]) + "\n"
 
 
-def _options():
-    """Every option of every command, hidden ones too."""
+def _parameters():
+    """Every option and argument of every command, hidden ones too."""
 
     def walk(command: click.Command):
         if isinstance(command, click.Group):
             for name in command.list_commands(click.Context(command)):
                 yield from walk(command.get_command(click.Context(command), name))
-        yield from ((command.name, p) for p in command.params if isinstance(p, click.Option))
+        yield from ((command.name, p) for p in command.params)
 
     for target, *_ in COMMANDS.values():
         module, attribute = target.split(":")
         yield from walk(getattr(importlib.import_module(f"groundwork.cli.{module}"), attribute))
+
+
+def _options():
+    """Every option of every command, hidden ones too."""
+    return [(c, p) for c, p in _parameters() if isinstance(p, click.Option)]
 
 
 @pytest.fixture
@@ -140,6 +145,19 @@ def test_every_out_option_is_a_directory():
     for command, option in outs:
         assert isinstance(option.type, click.Path), command
         assert not option.type.file_okay and option.type.dir_okay, command
+
+
+def test_every_path_refuses_an_empty_value(runner):
+    """'' would be the current directory: read as a lexicon, written into, or replaced."""
+    from groundwork.cli.options import NonEmptyPath
+
+    paths = [(c, p) for c, p in _parameters() if isinstance(p.type, click.Path)]
+    assert len(paths) >= 20
+    assert [(c, p.name) for c, p in paths if not isinstance(p.type, NonEmptyPath)] == []
+    for args in (["validate", ""], ["evaluate", "--out", ""], ["train", "--config", ""]):
+        result = runner.invoke(cli, args)
+        assert result.exit_code == 2, (args, result.output)
+        assert "an empty path names no file or directory: give one." in result.output
 
 
 def test_ground_writes_its_lexicon_and_reads_out_as_its_former_name(runner, files):

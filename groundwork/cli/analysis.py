@@ -20,7 +20,14 @@ from groundwork.cli.common import (
     paths_argument,
     quiet_option,
 )
-from groundwork.cli.options import SEED, FiniteFloatRange, count, figures_option, renamed_option
+from groundwork.cli.options import (
+    SEED,
+    FiniteFloatRange,
+    NonEmptyPath,
+    count,
+    figures_option,
+    renamed_option,
+)
 from groundwork.errors import OutputError
 from groundwork.extras import require
 from groundwork.listing import counted
@@ -136,12 +143,12 @@ class _Progress:
 @figures_option(
     "plots_dir",
     old="--plots",
-    type=click.Path(file_okay=False, path_type=Path),
+    type=NonEmptyPath(file_okay=False),
     help="Also draw the figures as PNG files in this directory.",
 )
 @click.option(
     "--solution",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=NonEmptyPath(dir_okay=False),
     help="Also write the grounding set here, one word a line (a PACE .gr input: its vertex "
     "numbers, PACE's output format).",
 )
@@ -246,7 +253,7 @@ def _plots(
     "paths",
     multiple=True,
     required=True,
-    type=click.Path(path_type=Path),
+    type=NonEmptyPath(),
     help="The dictionary lexicon (a file or a directory; repeat for several).",
 )
 @renamed_option(
@@ -254,7 +261,7 @@ def _plots(
     "--out",
     "out",
     required=True,
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=NonEmptyPath(dir_okay=False),
     help="The lexicon file to write.",
 )
 @click.option("--force", is_flag=True, help="Replace the lexicon file if it exists.")
@@ -342,7 +349,7 @@ def _import_command(chosen: Importer) -> click.Command:
         "Then: kb analyze --dictionary OUT.",
         params=[
             click.Option(["--out"], required=True,
-                         type=click.Path(file_okay=False, path_type=Path),
+                         type=NonEmptyPath(file_okay=False),
                          help=f"Directory to write the dictionary lexicon into (as "
                          f"{chosen.file_name})."),
             click.Option(["--force"], is_flag=True, help="Replace the lexicon if it exists."),
@@ -357,7 +364,7 @@ def _click_option(option: ImportOption) -> click.Option:
     if option.kind == "flag":
         return click.Option([flag, option.name], is_flag=True, help=option.help)
     kinds: dict[str, click.ParamType] = {
-        "path": click.Path(path_type=Path),
+        "path": NonEmptyPath(),
         "choice": click.Choice(option.choices),
         "text": click.STRING,
     }

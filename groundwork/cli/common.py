@@ -12,6 +12,7 @@ import click
 import click.shell_completion
 
 from groundwork import files
+from groundwork.cli.options import NonEmptyPath
 from groundwork.errors import GroundworkError, OutputError
 from groundwork.extras import extra_for
 from kb.errors import LexiconError
@@ -24,7 +25,7 @@ if TYPE_CHECKING:
 F = TypeVar("F", bound=Callable[..., Any])
 
 paths_argument = click.argument(
-    "paths", nargs=-1, type=click.Path(path_type=Path), metavar="[PATH]..."
+    "paths", nargs=-1, type=NonEmptyPath(), metavar="[PATH]..."
 )
 
 

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 import click
 
 from groundwork.cli.common import echo_json, format_option, paths_argument, quiet_option
-from groundwork.cli.options import FRACTION, SEED
+from groundwork.cli.options import FRACTION, SEED, NonEmptyPath
 from groundwork.cli.robot import camera_option, robot_option, size_option, written
 
 if TYPE_CHECKING:
@@ -26,18 +26,18 @@ if TYPE_CHECKING:
 )
 @click.option(
     "--objects",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=NonEmptyPath(dir_okay=False),
     help="The object catalogue (default: the shipped lexicon/objects.yaml).",
 )
 @click.option(
     "--scene",
     "scene_path",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=NonEmptyPath(dir_okay=False),
     help="A scene file whose object is given inline or names a catalogue object.",
 )
 @click.option(
     "--checkpoint",
-    type=click.Path(path_type=Path, file_okay=False),
+    type=NonEmptyPath(file_okay=False),
     help="A run of kb train --objects: its perceptual pathway judges, its word network "
     "expands the chosen word.",
 )
@@ -56,12 +56,12 @@ if TYPE_CHECKING:
 @format_option("text", "json")
 @click.option(
     "--frames",
-    type=click.Path(path_type=Path, file_okay=False),
+    type=NonEmptyPath(file_okay=False),
     help="Save what the camera sees as PNG frames: DIR/perceive/ and DIR/<word>/.",
 )
 @click.option(
     "--video",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=NonEmptyPath(dir_okay=False),
     help="Save the chosen word's episode as a video (.mp4 or .gif); PERCEIVE's goes "
     "beside it as STEM-perceive.SUFFIX.",
 )

@@ -22,7 +22,7 @@ from groundwork.cli.common import (
     paths_argument,
     quiet_option,
 )
-from groundwork.cli.options import MAX_CLUTTER, MAX_SEEDS, MAX_WORKERS, count
+from groundwork.cli.options import MAX_CLUTTER, MAX_SEEDS, MAX_WORKERS, NonEmptyPath, count
 from groundwork.cli.robot import robot_option
 
 
@@ -39,7 +39,7 @@ from groundwork.cli.robot import robot_option
 @click.option(
     "--scenes",
     "scenes_path",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=NonEmptyPath(dir_okay=False),
     help="A scene ranges YAML file (what each seed's scene is drawn from).",
 )
 @click.option("--words", help="Comma-separated words to evaluate [default: every word].")
@@ -53,7 +53,7 @@ from groundwork.cli.robot import robot_option
 )
 @click.option(
     "--out",
-    type=click.Path(file_okay=False, path_type=Path),
+    type=NonEmptyPath(file_okay=False),
     help="Where to write report.json and report.md [default: runs/evaluate-<robot>].",
 )
 @click.option("--force", is_flag=True, help="Replace the output directory if it exists.")

@@ -9,14 +9,14 @@ from typing import TYPE_CHECKING
 import click
 
 from groundwork.cli.common import echo_json, format_option, load_base, paths_argument, quiet_option
-from groundwork.cli.options import SEED, FigureFile, figures_option
+from groundwork.cli.options import SEED, FigureFile, NonEmptyPath, figures_option
 
 if TYPE_CHECKING:
     from net.hidden import Ratio
 
 
 @click.command("analyze-net")
-@click.argument("checkpoint", type=click.Path(path_type=Path))
+@click.argument("checkpoint", type=NonEmptyPath())
 @paths_argument
 @figures_option(
     "plot",

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 import click
 
 from groundwork.cli.common import echo_json, format_option, paths_argument, word_argument
-from groundwork.cli.options import count
+from groundwork.cli.options import NonEmptyPath, count
 from kb.diagnostics import CODES
 from kb.errors import UsageError
 from kb.expansion import MAX_EXPANSION
@@ -68,7 +68,7 @@ def _load(paths: tuple[Path, ...], no_motors: bool) -> KnowledgeBase:
 @click.option("--timings", is_flag=True, help="Print the time of each phase on stderr.")
 @click.option(
     "--objects",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=NonEmptyPath(dir_okay=False),
     multiple=True,
     help="Validate this object catalogue (repeatable); alone, only the catalogues.",
 )
@@ -251,7 +251,7 @@ def graph(paths: tuple[Path, ...], output_format: str, no_motors: bool, dictiona
 
 
 @click.command()
-@click.argument("directory", type=click.Path(file_okay=False, path_type=Path), default=".")
+@click.argument("directory", type=NonEmptyPath(file_okay=False), default=".")
 @click.option("--force", is_flag=True, help="Replace an existing lexicon.yaml.")
 def init(directory: Path, force: bool) -> None:
     """Write a small starter lexicon, with comments that explain the format, into DIRECTORY."""

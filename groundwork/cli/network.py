@@ -30,6 +30,7 @@ from groundwork.cli.options import (
     MAX_SEEDS,
     MAX_WORKERS,
     SEED,
+    NonEmptyPath,
     check_seed_span,
     count,
     setting_type,
@@ -120,12 +121,12 @@ force_option = click.option(
 @click.option(
     "--config",
     "config_file",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=NonEmptyPath(dir_okay=False),
     help="A YAML file of training settings (see docs/network.md).",
 )
 @click.option(
     "--out",
-    type=click.Path(file_okay=False, path_type=Path),
+    type=NonEmptyPath(file_okay=False),
     help="Where to write checkpoints, summary.json and figures, whole [default: "
     "runs/train-<lexicon name>, the name made a safe file name].",
 )
@@ -134,7 +135,7 @@ force_option = click.option(
 @quiet_option
 @click.option(
     "--objects",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=NonEmptyPath(dir_okay=False),
     help="Also train the perceptual pathway on this object catalogue (kb decide uses it).",
 )
 @click.option(
@@ -349,7 +350,7 @@ def _figure(figures: dict[str, Any], key: str) -> str:
 @paths_argument
 @click.option(
     "--checkpoint",
-    type=click.Path(path_type=Path),
+    type=NonEmptyPath(),
     required=True,
     help="A directory written by kb train.",
 )
@@ -404,7 +405,7 @@ def activate(
 @first_seed_option
 @click.option(
     "--out",
-    type=click.Path(file_okay=False, path_type=Path),
+    type=NonEmptyPath(file_okay=False),
     help="Where to write figures, tables and checkpoints [default: runs/replication; with "
     "--readings, runs/readings].",
 )

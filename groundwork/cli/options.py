@@ -28,6 +28,20 @@ MAX_CLUTTER = 30
 drawn from holds about a dozen: more are refused with "no room on the table")."""
 
 
+class NonEmptyPath(click.Path):
+    """The type of every path option and argument: click's ``Path`` as a ``pathlib.Path``,
+    refusing an empty value (``Path("")`` is the current directory: a command would read or
+    write there unasked)."""
+
+    def __init__(self, **settings: Any) -> None:
+        super().__init__(path_type=Path, **settings)
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        if value == "":
+            self.fail("an empty path names no file or directory: give one.", param, ctx)
+        return super().convert(value, param, ctx)
+
+
 class Count(click.IntRange):
     """A whole number in the digits 0-9, from ``min`` to ``max`` (Python's ``int`` also reads
     other scripts' digits, such as the Arabic-Indic three or a full-width two, and '1_000')."""
@@ -119,11 +133,11 @@ FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
 """The formats a figure is written in, chosen by the file's suffix."""
 
 
-class FigureFile(click.Path):
+class FigureFile(NonEmptyPath):
     """A figure's file name: its suffix says the format, one of ``FIGURE_SUFFIXES``."""
 
     def __init__(self) -> None:
-        super().__init__(dir_okay=False, path_type=Path)
+        super().__init__(dir_okay=False)
 
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
         path = super().convert(value, param, ctx)

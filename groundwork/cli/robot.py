@@ -20,7 +20,7 @@ from groundwork.cli.common import (
     quiet_option,
     word_argument,
 )
-from groundwork.cli.options import SEED
+from groundwork.cli.options import SEED, NonEmptyPath
 from sim.recording import DEFAULT_SIZE, VIEWS, parse_camera, parse_size
 from sim.robots import ROBOTS
 
@@ -38,7 +38,7 @@ robot_option = click.option(
 scene_option = click.option(
     "--scene",
     "scene_path",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=NonEmptyPath(dir_okay=False),
     help="A scene YAML file (table, object, viewer).",
 )
 
@@ -84,23 +84,23 @@ size_option = click.option(
 @size_option
 @click.option(
     "--frames",
-    type=click.Path(path_type=Path, file_okay=False),
+    type=NonEmptyPath(file_okay=False),
     help="Save what the camera sees as PNG frames in this (new or empty) directory.",
 )
 @click.option(
     "--video",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=NonEmptyPath(dir_okay=False),
     help="Save what the camera sees as a video (.mp4 or .gif).",
 )
 @click.option(
     "--trajectory",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=NonEmptyPath(dir_okay=False),
     help="Write the joint, hand and object trajectory to this CSV file.",
 )
 @click.option("--force", is_flag=True, help="Replace frames, video or trajectory that exist.")
 @click.option(
     "--checkpoint",
-    type=click.Path(path_type=Path, file_okay=False),
+    type=NonEmptyPath(file_okay=False),
     help="Run what this trained network generates for WORD instead of its expansion.",
 )
 @click.option(
