@@ -13,7 +13,8 @@ SCHEMA_NAME = "lexicon.schema.json"
 
 STARTER = f"# yaml-language-server: $schema={SCHEMA_NAME}\n" + """\
 # A lexicon: the words a robot learns, each grounded in its motor programs.
-# Check it with `kb validate`; see its curriculum with `kb levels`, a word with `kb expand WORD`.
+# Check it with `kb validate lexicon.yaml`; its curriculum: `kb levels lexicon.yaml`; a word:
+# `kb expand WORD lexicon.yaml` (with no file named, kb commands use the paper's lexicon).
 # The first line names the JSON Schema written beside this file, so that editors with the YAML
 # language server check and complete it as you type (`kb lsp` checks everything kb validate does).
 #

@@ -17,6 +17,7 @@ from groundwork.errors import GroundworkError, OutputError
 from groundwork.extras import extra_for
 from kb.errors import LexiconError
 from kb.load import load
+from kb.starter import STARTER_NAME
 from sim.names import MOTOR_PROGRAM_NAMES
 
 if TYPE_CHECKING:
@@ -24,8 +25,27 @@ if TYPE_CHECKING:
 
 F = TypeVar("F", bound=Callable[..., Any])
 
+
+def _said_when_defaulted(
+    ctx: click.Context, param: click.Parameter, paths: tuple[Path, ...]
+) -> tuple[Path, ...]:
+    """With no PATH a command uses the paper's lexicon: said once on stderr where a lexicon of
+    the user's own (what ``kb init`` writes) sits in the current directory, unread."""
+    if not paths and Path(STARTER_NAME).is_file() and not ctx.resilient_parsing:
+        click.echo(
+            f"kb: no PATH given, so the paper's lexicon is used; for yours: "
+            f"kb {ctx.info_name} {STARTER_NAME}",
+            err=True,
+        )
+    return paths
+
+
 paths_argument = click.argument(
-    "paths", nargs=-1, type=NonEmptyPath(), metavar="[PATH]..."
+    "paths",
+    nargs=-1,
+    type=NonEmptyPath(),
+    metavar="[PATH]...",
+    callback=_said_when_defaulted,
 )
 
 

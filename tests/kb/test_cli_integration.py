@@ -93,6 +93,21 @@ def test_init_writes_a_starter_that_validates_and_refuses_to_overwrite(runner, t
     assert runner.invoke(cli, ["init", "--force", str(target)]).exit_code == 0
 
 
+def test_a_command_without_path_beside_a_starter_says_it_used_the_paper_s_lexicon(
+    runner, tmp_path, monkeypatch
+):
+    monkeypatch.chdir(tmp_path)
+    assert runner.invoke(cli, ["init"]).exit_code == 0
+    defaulted = runner.invoke(cli, ["levels"])
+    assert defaulted.exit_code == 0 and defaulted.stdout.startswith("BG   PUSH PULL GRASP")
+    assert defaulted.stderr == (
+        "kb: no PATH given, so the paper's lexicon is used; for yours: kb levels lexicon.yaml\n"
+    )
+    given = runner.invoke(cli, ["levels", "lexicon.yaml"])
+    assert given.exit_code == 0 and given.stderr == ""
+    assert "`kb validate lexicon.yaml`" in Path("lexicon.yaml").read_text(encoding="utf-8")
+
+
 def test_init_names_a_schema_that_resolves_beside_the_lexicon(runner, tmp_path):
     assert runner.invoke(cli, ["init", str(tmp_path)]).exit_code == 0
     text = (tmp_path / "lexicon.yaml").read_text(encoding="utf-8")
