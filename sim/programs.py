@@ -84,7 +84,7 @@ def _expression(name: str) -> Callable[[Embodiment], Program]:
         failure = yield from perform(turn)
         yield Instant(f"show {code}", lambda: body.face.show(name))
         yield Hold(f"keep showing {code}", FACE_TIME)
-        return _face_outcome(body, code, failure)
+        return _face_outcome(body, name, failure)
 
     program.__name__ = name
     program.__doc__ = (
@@ -94,7 +94,15 @@ def _expression(name: str) -> Callable[[Embodiment], Program]:
     return program
 
 
-def _face_outcome(body: Embodiment, code: str, failure: str | None) -> Outcome:
+_EXPRESSION_SHOWN = {code: f"the {name} ({code})" for name, code in EXPRESSIONS.items()}
+"""How an outcome names each expression iCub shows: "the smile (hap)"."""
+
+
+def _face_outcome(body: Embodiment, name: str, failure: str | None) -> Outcome:
+    """Whether the viewer sees the expression ``name`` (a motor program's), and no other, with
+    the face turned to them; each said by its name and iCub's code: "the smile (hap)"."""
+    code = EXPRESSIONS[name]
+    shown = _EXPRESSION_SHOWN
     viewer = body.world.scene.viewer
     seen = body.face.seen_from(body.world, viewer)
     off = body.gaze.error(viewer)
@@ -106,12 +114,13 @@ def _face_outcome(body: Embodiment, code: str, failure: str | None) -> Outcome:
     if seen[code] < MIN_FACE_PIXELS:
         return Outcome(
             False,
-            f"the viewer sees {seen[code]} pixels of {code} (needs {MIN_FACE_PIXELS});"
+            f"the viewer sees {seen[code]} pixels of {shown[code]} (needs {MIN_FACE_PIXELS});"
             f" the face points {degrees} away from them",
             measured,
         )
     if others:
-        return Outcome(False, f"the viewer sees {' and '.join(others)} besides {code}", measured)
+        besides = " and ".join(shown[other] for other in others)
+        return Outcome(False, f"the viewer sees {besides} besides {shown[code]}", measured)
     if off > FACING_TOLERANCE:
         return Outcome(
             False,
@@ -120,7 +129,9 @@ def _face_outcome(body: Embodiment, code: str, failure: str | None) -> Outcome:
             measured,
         )
     return Outcome(
-        True, f"the viewer sees {code} ({seen[code]} pixels), the face {degrees} off", measured
+        True,
+        f"the viewer sees {shown[code]}: {seen[code]} pixels, the face {degrees} off",
+        measured,
     )
 
 

@@ -48,7 +48,7 @@ def test_a_face_the_viewer_cannot_see_fails_on_what_the_eye_sees(monkeypatch):
     smile = simulate(["smile"], RunOptions(scene=behind)).actions[0]
     assert not smile.achieved
     assert smile.measured["face_pixels"] < MIN_FACE_PIXELS
-    assert "pixels of hap (needs" in smile.reason
+    assert "pixels of the smile (hap) (needs" in smile.reason
 
 
 @pytest.mark.slow
@@ -67,7 +67,7 @@ def test_the_wrong_expression_is_seen_as_wrong(monkeypatch):
     monkeypatch.setattr(Face, "show", lambda self, program: shown(self, "frown"))
     smile = simulate(["smile"]).actions[0]
     assert not smile.achieved
-    assert "0 pixels of hap" in smile.reason
+    assert "0 pixels of the smile (hap)" in smile.reason
 
 
 @pytest.mark.parametrize("robot", ["icub", "panda"])
