@@ -33,8 +33,8 @@ def _said_when_defaulted(
     the user's own (what ``kb init`` writes) sits in the current directory, unread."""
     if not paths and Path(STARTER_NAME).is_file() and not ctx.resilient_parsing:
         click.echo(
-            f"kb: no PATH given, so the paper's lexicon is used; for yours: "
-            f"kb {ctx.info_name} {STARTER_NAME}",
+            f"kb: no PATH given, so the paper's lexicon is used; for yours, add {STARTER_NAME} "
+            f"to the command (kb {ctx.info_name} ... {STARTER_NAME})",
             err=True,
         )
     return paths

@@ -101,7 +101,8 @@ def test_a_command_without_path_beside_a_starter_says_it_used_the_paper_s_lexico
     defaulted = runner.invoke(cli, ["levels"])
     assert defaulted.exit_code == 0 and defaulted.stdout.startswith("BG   PUSH PULL GRASP")
     assert defaulted.stderr == (
-        "kb: no PATH given, so the paper's lexicon is used; for yours: kb levels lexicon.yaml\n"
+        "kb: no PATH given, so the paper's lexicon is used; for yours, add lexicon.yaml to the "
+        "command (kb levels ... lexicon.yaml)\n"
     )
     given = runner.invoke(cli, ["levels", "lexicon.yaml"])
     assert given.exit_code == 0 and given.stderr == ""
