@@ -283,14 +283,11 @@ def remeasured(learner: Learner, tables: Tables, judged: Judged, name: str) -> N
     """A point of the forgetting curve: every level's sampled words so far judged again with
     the network as it is now, beside what they were just after their own level."""
     sizes = [len(sample) for sample in judged.samples]
-    units = np.concatenate(judged.samples)
-    fidelity = Fidelity.of(
-        learner.outputs(units).numpy() > learner.config.threshold, tables.expected(units)
-    )
+    words_f1, words_exact = _judged_again(learner, tables, np.concatenate(judged.samples))
     bounds = np.cumsum([0, *sizes])
     parts = [slice(a, b) for a, b in pairwise(bounds)]
-    f1 = np.array([fidelity.f1[part].mean() for part in parts])
-    exact = np.array([fidelity.exact[part].mean() for part in parts])
+    f1 = np.array([words_f1[part].mean() for part in parts])
+    exact = np.array([words_exact[part].mean() for part in parts])
     weights = np.array([level["words"] for level in judged.levels], dtype=np.float64)
     judged.curve.append(
         {
@@ -304,6 +301,24 @@ def remeasured(learner: Learner, tables: Tables, judged: Judged, name: str) -> N
                 np.average([level["sampled"]["f1"] for level in judged.levels], weights=weights)
             ),
         }
+    )
+
+
+def _judged_again(
+    learner: Learner, tables: Tables, units: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Each of ``units``' F1 and exactness with the network as it is now, forwarded and judged
+    ``CHUNK`` words at a time (the chunks ``Learner.outputs`` makes): the outputs of every
+    level's sample at once would be units x primitives floats, 1 GB more at the end of the
+    first-senses WordNet (96,161 units x 2,735)."""
+    threshold = learner.config.threshold
+    chunks = [
+        Fidelity.of(learner.outputs(chunk).numpy() > threshold, tables.expected(chunk))
+        for chunk in np.split(units, range(CHUNK, len(units), CHUNK))
+    ]
+    return (
+        np.concatenate([chunk.f1 for chunk in chunks]),
+        np.concatenate([chunk.exact for chunk in chunks]),
     )
 
 

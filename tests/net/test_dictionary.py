@@ -160,6 +160,31 @@ def test_forgetting_is_measured_as_later_levels_train(grounded, tmp_path):
     )
 
 
+def test_the_forgetting_curve_holds_the_outputs_of_a_chunk_of_words_at_a_time(
+    monkeypatch, grounded
+):
+    """A point of the forgetting curve judges every level's sample so far again, but never
+    forwards more than ``CHUNK`` of them at once (all at once was 1 GB of outputs at the end of
+    the first-senses WordNet), and the point is the same as judged all at once."""
+    base = kb.load([grounded], require_motors=False)
+    config = net.TrainingConfig(model="dictionary", epochs=2, grounding_epochs=10)
+    run = scale.train(base, scale.start(base, config, 0))
+    judged_at_once = run.judged.curve[-1]
+    assert sum(map(len, run.judged.samples)) > 8
+    asked: list[int] = []
+    outputs = scale.Learner.outputs
+
+    def spied(learner: scale.Learner, units: np.ndarray):
+        asked.append(len(units))
+        return outputs(learner, units)
+
+    monkeypatch.setattr(scale, "CHUNK", 4)
+    monkeypatch.setattr(scale.Learner, "outputs", spied)
+    scale.remeasured(run.transfer, scale.Tables.of(base), run.judged, judged_at_once["name"])
+    assert max(asked) <= 4
+    assert run.judged.curve[-1] == judged_at_once
+
+
 def _without_time(data: object) -> object:
     if isinstance(data, dict):
         return {k: _without_time(v) for k, v in data.items() if k != "seconds"}
