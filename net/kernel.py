@@ -74,8 +74,21 @@ _SCALE = 32 / math.log(2)
 _LN2_HIGH = 6.93147180369123816490e-01 / 32  # ln 2 / 32 to 32 bits: k _LN2_HIGH is exact
 _LN2_LOW = 1.90821492927058770002e-10 / 32  # the rest of ln 2 / 32
 _TAYLOR = tuple(1.0 / math.factorial(k) for k in range(6, -1, -1))
-_FRACTIONS = np.exp2(np.arange(32) / 32)
-"""2^(j/32) for j = 0 ... 31."""
+_FRACTIONS = np.array([float.fromhex(v) for v in (
+    "0x1.0000000000000p+0", "0x1.059b0d3158574p+0", "0x1.0b5586cf9890fp+0", "0x1.11301d0125b51p+0",
+    "0x1.172b83c7d517bp+0", "0x1.1d4873168b9aap+0", "0x1.2387a6e756238p+0", "0x1.29e9df51fdee1p+0",
+    "0x1.306fe0a31b715p+0", "0x1.371a7373aa9cbp+0", "0x1.3dea64c123422p+0", "0x1.44e086061892dp+0",
+    "0x1.4bfdad5362a27p+0", "0x1.5342b569d4f82p+0", "0x1.5ab07dd485429p+0", "0x1.6247eb03a5585p+0",
+    "0x1.6a09e667f3bcdp+0", "0x1.71f75e8ec5f74p+0", "0x1.7a11473eb0187p+0", "0x1.82589994cce12p+0",
+    "0x1.8ace5422aa0dbp+0", "0x1.93737b0cdc5e5p+0", "0x1.9c49182a3f090p+0", "0x1.a5503b23e255cp+0",
+    "0x1.ae89f995ad3adp+0", "0x1.b7f76f2fb5e47p+0", "0x1.c199bdd85529cp+0", "0x1.cb720dcef9069p+0",
+    "0x1.d5818dcfba487p+0", "0x1.dfc97337b9b5fp+0", "0x1.ea4afa2a490dap+0", "0x1.f50765b6e4540p+0",
+)])  # fmt: skip
+"""2^(j/32) for j = 0 ... 31, written out: the values ``numpy.exp2`` gave with its AVX-512 code,
+which every figure was trained with (entries 19 and 23 one ulp below the correctly rounded
+values). Computed at import, the table depended on the CPU: without AVX-512, numpy's exp2 is
+libm's, correctly rounded there, and the kernels (which hold the table as a constant) trained
+other weights."""
 
 
 @intrinsic
