@@ -31,9 +31,10 @@ The lanes of a block present patterns of different lengths: a block runs the lon
 lane's steps past its own length are computed and not counted (their output deltas are 0, so
 every gradient they add to is unchanged, exactly: a sum that starts at +0 is never -0, and
 adding ±0 to it changes nothing). Each lane does the same IEEE operations in the same order as
-the network alone, the exponential libm's scalar ``exp`` (called lane by lane, never a vector
-library's), so seed k of a batch equals seed k alone, bit for bit, and equals what this kernel
-computed when it ran one network at a time.
+the network alone, so seed k of a batch equals seed k alone, bit for bit. The exponential is
+the 2011 kernel's, in plain arithmetic (``net.kernel._exp``), not libm's ``exp``: glibc picks
+one of several versions of ``exp`` for the CPU (with fused multiply-add or without), which
+differ in the last bit now and then, so with libm's the weights depended on the CPU.
 """
 
 from __future__ import annotations
@@ -71,7 +72,7 @@ def lanes(n_networks: int) -> int:
 
 @njit(**JIT, inline="always")
 def _sigmoid(x: float, slope: float) -> float:
-    return 1.0 / (1.0 + math.exp(-slope * x))
+    return 1.0 / (1.0 + kernel._exp(-slope * x))
 
 
 @njit(**JIT, inline="always")
