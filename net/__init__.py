@@ -12,7 +12,10 @@ for the modules a user holds (``GroundedNet``, ``RecurrentNet``, ``run.network``
 ('GRASP', 'STOP', 'SMILE')
 """
 
+import os
 from typing import TYPE_CHECKING
+
+from numpy._core._multiarray_umath import __cpu_features__
 
 from net.architecture import ACTIVE_THRESHOLD, ARCHITECTURES, Network
 from net.checkpoint import load_checkpoint, save_checkpoint, write_checkpoint
@@ -20,6 +23,21 @@ from net.config import TrainingConfig, load_config
 from net.curriculum import train
 from net.errors import CheckpointError, ConfigError
 from net.results import LevelResult, TrainingRun
+
+
+def _same_torch_kernels_on_every_cpu() -> None:
+    """Ask torch for its AVX2 kernels on any CPU that has AVX2 and FMA (unless
+    ``ATEN_CPU_CAPABILITY`` says otherwise). torch compiles its vectorised kernels for several
+    CPUs and picks one at its first operation: with AVX-512 an elementwise operation does 32
+    floats at a time (16 with AVX2) and leaves the rest to a scalar loop whose sigmoid rounds
+    otherwise, so the same dictionary training gave other weights on an AVX2 CPU. It must be
+    asked before torch's first operation (importing net imports no torch); a CPU without AVX2
+    must not ask (torch would run AVX2 code on it)."""
+    if __cpu_features__.get("AVX2") and __cpu_features__.get("FMA3"):
+        os.environ.setdefault("ATEN_CPU_CAPABILITY", "avx2")
+
+
+_same_torch_kernels_on_every_cpu()
 
 if TYPE_CHECKING:
     from net.model import GroundedNet
