@@ -15,8 +15,6 @@ for the modules a user holds (``GroundedNet``, ``RecurrentNet``, ``run.network``
 import os
 from typing import TYPE_CHECKING
 
-from numpy._core._multiarray_umath import __cpu_features__
-
 from net.architecture import ACTIVE_THRESHOLD, ARCHITECTURES, Network
 from net.checkpoint import load_checkpoint, save_checkpoint, write_checkpoint
 from net.config import TrainingConfig, load_config
@@ -32,7 +30,12 @@ def _same_torch_kernels_on_every_cpu() -> None:
     floats at a time (16 with AVX2) and leaves the rest to a scalar loop whose sigmoid rounds
     otherwise, so the same dictionary training gave other weights on an AVX2 CPU. It must be
     asked before torch's first operation (importing net imports no torch); a CPU without AVX2
-    must not ask (torch would run AVX2 code on it)."""
+    must not ask (torch would run AVX2 code on it). The CPU's features are numpy's (what it
+    detected, whatever ``NPY_DISABLE_CPU_FEATURES`` turned off), already loaded."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_features__
+    except ImportError:  # numpy 1
+        from numpy.core._multiarray_umath import __cpu_features__
     if __cpu_features__.get("AVX2") and __cpu_features__.get("FMA3"):
         os.environ.setdefault("ATEN_CPU_CAPABILITY", "avx2")
 
