@@ -108,44 +108,39 @@ def test_every_listed_command_resolves_and_has_help(runner):
         assert result.output.startswith(f"Usage: cli {name}")
 
 
-def test_help_and_validate_import_neither_torch_nor_pybullet():
+def _run_and_list_imported(commands: list[list[str]], modules: tuple[str, ...]) -> list[str]:
+    """What running ``commands`` in one fresh interpreter prints, then which of ``modules``
+    it imported (the last line)."""
     import subprocess
     import sys
 
     code = (
         "import sys\n"
         "from groundwork.cli import cli\n"
-        "for args in (['--help'], ['validate'], ['levels']):\n"
+        f"for args in {commands!r}:\n"
         "    try:\n"
         "        cli.main(args, standalone_mode=False)\n"
         "    except SystemExit:\n"
         "        pass\n"
-        "print(sorted(m for m in ('torch', 'pybullet', 'numba', 'scipy') if m in sys.modules))\n"
+        f"print(sorted(m for m in {modules!r} if m in sys.modules))\n"
     )
     result = subprocess.run(
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     )
-    assert result.stdout.strip().splitlines()[-1] == "[]"
+    return result.stdout.strip().splitlines()
+
+
+def test_help_and_validate_import_neither_torch_nor_pybullet():
+    printed = _run_and_list_imported(
+        [["--help"], ["validate"], ["levels"]], ("torch", "pybullet", "numba", "scipy")
+    )
+    assert printed[-1] == "[]"
 
 
 def test_validating_a_clean_lexicon_imports_no_suggestion_or_graph_library():
     """A clean lexicon needs no did-you-mean and no graph: validate stays its 0.2 s process."""
-    import subprocess
-    import sys
-
-    code = (
-        "import sys\n"
-        "from groundwork.cli import cli\n"
-        "try:\n"
-        "    cli.main(['validate'], standalone_mode=False)\n"
-        "except SystemExit:\n"
-        "    pass\n"
-        "print(sorted(m for m in ('numpy', 'rapidfuzz', 'networkx') if m in sys.modules))\n"
-    )
-    result = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, check=True
-    )
-    assert result.stdout.strip().splitlines() == ["1 file, 14 words: no problems", "[]"]
+    printed = _run_and_list_imported([["validate"]], ("numpy", "rapidfuzz", "networkx"))
+    assert printed == ["1 file, 14 words: no problems", "[]"]
 
 
 def test_every_cli_hint_names_an_error_class_that_exists():
