@@ -24,13 +24,13 @@ from groundwork.yamlread import MAX_DEPTH, Kind, Mapping, parse
 from kb.diagnostics import Diagnostic
 from kb.model import Position, Word, WordKind
 from kb.source import (
-    HIDDEN_BREAK,
     MAX_WORDS,
     Outline,
     ParsedFile,
     Section,
     Walker,
     declared_names,
+    has_hidden_breaks,
     parse_text,
 )
 
@@ -148,7 +148,7 @@ def _outside(chunk: str, column: int) -> bool:
     indented less than its entries (a key of the top level, a document marker, a tag before
     the section's mapping), a line break ``split("\\n")`` does not count, a byte order mark.
     The other lines are as they were, when the file had none of these."""
-    if "\r" in chunk or "\ufeff" in chunk or HIDDEN_BREAK.search(chunk):
+    if "\r" in chunk or "\ufeff" in chunk or has_hidden_breaks(chunk):
         return True
     for line in chunk.split("\n"):
         text = line.lstrip(" ")

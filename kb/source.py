@@ -210,7 +210,7 @@ def parse_text(
     walker = Walker(shown_as, max_words)
     parsed = walker.walk(text, phases or Phases(), outline)
     parsed.diagnostics.extend(_hidden_breaks(text, shown_as))
-    if walker.sections is not None and "\r" not in text and not _has_hidden_breaks(text):
+    if walker.sections is not None and "\r" not in text and not has_hidden_breaks(text):
         parsed.outline = Outline(walker.line_count, walker.sections)
     return parsed
 
@@ -220,7 +220,7 @@ HIDDEN_BREAK = re.compile("[\u2028\u2029\x85]")
 a character of the line."""
 
 
-def _has_hidden_breaks(text: str) -> bool:
+def has_hidden_breaks(text: str) -> bool:
     """Whether the text holds a character of ``HIDDEN_BREAK``: told at once for ASCII text
     (which Python marks as such), one search of the text otherwise."""
     return not text.isascii() and HIDDEN_BREAK.search(text) is not None
@@ -228,7 +228,7 @@ def _has_hidden_breaks(text: str) -> bool:
 
 def _hidden_breaks(text: str, shown_as: str) -> Iterator[Diagnostic]:
     """W104 at every character of ``HIDDEN_BREAK`` (none in almost every file)."""
-    if not _has_hidden_breaks(text):
+    if not has_hidden_breaks(text):
         return
     line, counted = 1, 0  # the line of offset ``counted``, carried from match to match
     for match in HIDDEN_BREAK.finditer(text):
