@@ -94,7 +94,7 @@ def _expression(name: str) -> Callable[[Embodiment], Program]:
     return program
 
 
-_EXPRESSION_SHOWN = {code: f"the {name} ({code})" for name, code in EXPRESSIONS.items()}
+_SHOWN = {code: f"the {name} ({code})" for name, code in EXPRESSIONS.items()}
 """How an outcome names each expression iCub shows: "the smile (hap)"."""
 
 
@@ -102,7 +102,6 @@ def _face_outcome(body: Embodiment, name: str, failure: str | None) -> Outcome:
     """Whether the viewer sees the expression ``name`` (a motor program's), and no other, with
     the face turned to them; each said by its name and iCub's code: "the smile (hap)"."""
     code = EXPRESSIONS[name]
-    shown = _EXPRESSION_SHOWN
     viewer = body.world.scene.viewer
     seen = body.face.seen_from(body.world, viewer)
     off = body.gaze.error(viewer)
@@ -114,13 +113,13 @@ def _face_outcome(body: Embodiment, name: str, failure: str | None) -> Outcome:
     if seen[code] < MIN_FACE_PIXELS:
         return Outcome(
             False,
-            f"the viewer sees {seen[code]} pixels of {shown[code]} (needs {MIN_FACE_PIXELS});"
+            f"the viewer sees {seen[code]} pixels of {_SHOWN[code]} (needs {MIN_FACE_PIXELS});"
             f" the face points {degrees} away from them",
             measured,
         )
     if others:
-        besides = " and ".join(shown[other] for other in others)
-        return Outcome(False, f"the viewer sees {besides} besides {shown[code]}", measured)
+        besides = " and ".join(_SHOWN[other] for other in others)
+        return Outcome(False, f"the viewer sees {besides} besides {_SHOWN[code]}", measured)
     if off > FACING_TOLERANCE:
         return Outcome(
             False,
@@ -130,7 +129,7 @@ def _face_outcome(body: Embodiment, name: str, failure: str | None) -> Outcome:
         )
     return Outcome(
         True,
-        f"the viewer sees {shown[code]}: {seen[code]} pixels, the face {degrees} off",
+        f"the viewer sees {_SHOWN[code]}: {seen[code]} pixels, the face {degrees} off",
         measured,
     )
 
